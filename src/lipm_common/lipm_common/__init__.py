@@ -1,0 +1,1 @@
+"""Shared pieces of the lipm node set: parameter specifications (pure) and their ROS binding."""
