@@ -36,7 +36,7 @@ class ParamSpec:
     def check(self, value: Any) -> Value:
         """Return ``value`` converted to this parameter's type, or raise ``ValueError``."""
         value = _coerce(self, value)
-        if isinstance(value, bool) or isinstance(value, list):
+        if isinstance(value, (bool, list)):
             return value
         if isinstance(value, (int, float)):
             if not math.isfinite(value):
@@ -50,7 +50,9 @@ class ParamSpec:
                 rel = "<" if self.high_open else "<="
                 raise ValueError(f"{self.name} must be {rel} {self.high} (got {value})")
         if self.choices is not None and value not in self.choices:
-            raise ValueError(f"{self.name} must be one of {', '.join(self.choices)} (got {value!r})")
+            raise ValueError(
+                f"{self.name} must be one of {', '.join(self.choices)} (got {value!r})"
+            )
         return value
 
 

@@ -1,0 +1,40 @@
+"""The one ``main`` of every executable: start rclpy, spin a node, stop cleanly.
+
+SIGINT and SIGTERM shut the context down (rclpy's own signal handlers); spinning then ends
+with ``ExternalShutdownException`` or ``KeyboardInterrupt``, which is a normal stop: exit 0, no
+traceback. An invalid parameter at start-up is reported in one line and exits 2.
+"""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Callable
+
+import rclpy
+import rclpy.logging
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.node import Node
+
+from lipm_common.ros_params import ParameterError
+
+
+def run(make_node: Callable[[], Node], name: str) -> int:
+    """Create the node with ``make_node`` and spin it until shutdown; return the exit code."""
+    rclpy.init(args=sys.argv)
+    node: Node | None = None
+    code = 0
+    try:
+        node = make_node()
+        executor = SingleThreadedExecutor()
+        executor.add_node(node)
+        executor.spin()
+    except ParameterError as err:
+        rclpy.logging.get_logger(name).fatal(str(err))
+        code = 2
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+    return code

@@ -1,0 +1,89 @@
+"""Start node executables as subprocesses and talk to them from the test, through ROS.
+
+Every process gets the test run's own ``ROS_DOMAIN_ID`` with
+``ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST``, so parallel runs on one machine never see each
+other; waits poll the ROS graph instead of sleeping blindly; ``NodeProcesses.stop_all`` ends
+exactly the processes this harness started, by PID (and their process groups).
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+INSTALL = REPO / "install"
+
+
+def executable(package: str, name: str) -> Path:
+    """The console script that ``ros2 run <package> <name>`` would execute."""
+    return INSTALL / package / "lib" / package / name
+
+
+def wait_until(predicate: Callable[[], bool], timeout: float, poll: Callable[[], None]) -> bool:
+    """Call ``poll`` until ``predicate`` holds or ``timeout`` seconds pass; return the outcome."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if predicate():
+            return True
+        poll()
+    return predicate()
+
+
+@dataclass
+class NodeProcess:
+    """One started executable, its output captured in a log file."""
+
+    argv: list[str]
+    popen: subprocess.Popen[bytes]
+    log_path: Path
+
+    def output(self) -> str:
+        return self.log_path.read_text(errors="replace")
+
+    def signal(self, sig: int) -> None:
+        if self.popen.poll() is None:
+            os.killpg(self.popen.pid, sig)
+
+    def wait(self, timeout: float) -> int | None:
+        try:
+            return self.popen.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            return None
+
+
+@dataclass
+class NodeProcesses:
+    """The processes one test started; ``stop_all`` runs in the fixture's teardown."""
+
+    env: dict[str, str]
+    log_dir: Path
+    started: list[NodeProcess] = field(default_factory=list)
+
+    def start(
+        self, package: str, name: str, *args: str, ros_args: tuple[str, ...] = ()
+    ) -> NodeProcess:
+        argv = [str(executable(package, name)), *args]
+        if ros_args:
+            argv += ["--ros-args", *ros_args]
+        log_path = self.log_dir / f"{name}-{len(self.started)}.log"
+        with log_path.open("wb") as log:
+            popen = subprocess.Popen(
+                argv, env=self.env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True
+            )
+        proc = NodeProcess(argv, popen, log_path)
+        self.started.append(proc)
+        return proc
+
+    def stop_all(self) -> None:
+        for proc in self.started:
+            proc.signal(signal.SIGINT)
+        for proc in self.started:
+            if proc.wait(5.0) is None:
+                proc.signal(signal.SIGKILL)
+                proc.wait(5.0)
