@@ -17,6 +17,7 @@ from rclpy.parameter import Parameter
 
 from lipm_common.param_spec import ParamSpec, Value
 
+
 class ParameterError(Exception):
     """An invalid parameter at start-up: the node reports it and exits non-zero."""
 
