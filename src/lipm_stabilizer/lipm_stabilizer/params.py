@@ -1,0 +1,230 @@
+"""Stabilizer parameters: one ``ParamSpec`` row each (the node declares these) and a validated,
+frozen ``StabilizerParams`` the core uses."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+from typing import Any
+
+from lipm_common.param_spec import ParamSpec, validate
+
+SPECS: tuple[ParamSpec, ...] = (
+    ParamSpec(
+        "robot",
+        "talos",
+        "robot model from example-robot-data (ignored if urdf_path is set)",
+        choices=("talos",),
+        read_only=True,
+    ),
+    ParamSpec("urdf_path", "", "URDF file of another biped (overrides robot)", read_only=True),
+    ParamSpec(
+        "srdf_path", "", "SRDF file holding reference_posture (with urdf_path)", read_only=True
+    ),
+    ParamSpec(
+        "reference_posture",
+        "half_sitting",
+        "SRDF group state for the joints the IK does not move ('' = URDF zero)",
+        read_only=True,
+    ),
+    ParamSpec(
+        "left_foot_frame", "left_sole_link", "left sole frame (on the ground plane)", read_only=True
+    ),
+    ParamSpec(
+        "right_foot_frame",
+        "right_sole_link",
+        "right sole frame (on the ground plane)",
+        read_only=True,
+    ),
+    ParamSpec(
+        "imu_frame", "imu_link", "model frame whose orientation the IMU reports", read_only=True
+    ),
+    ParamSpec(
+        "rate",
+        200.0,
+        "tick rate of the walk targets [Hz] (nominal dt = 1/rate)",
+        low=1.0,
+        high=2000.0,
+        read_only=True,
+    ),
+    ParamSpec(
+        "sensor_timeout",
+        0.05,
+        "IMU / wrench data older than this (vs the target stamp) is ignored [s]",
+        low=0.0,
+        high=10.0,
+        low_open=True,
+    ),
+    ParamSpec(
+        "inclination_gain",
+        0.3,
+        "body inclination control: sole rotation per rad of base tilt (0 = off)",
+        low=0.0,
+        high=2.0,
+    ),
+    ParamSpec(
+        "inclination_rate_gain",
+        0.0,
+        "body inclination control: sole rotation per rad/s of base tilt rate [s]",
+        low=0.0,
+        high=1.0,
+    ),
+    ParamSpec(
+        "inclination_time_constant",
+        0.05,
+        "first-order lag of the sole correction; it leaks to zero with it [s]",
+        low=0.001,
+        high=10.0,
+    ),
+    ParamSpec(
+        "inclination_limit", 0.1, "bound on the sole correction angle [rad]", low=0.0, high=0.5
+    ),
+    ParamSpec(
+        "zmp_feedback_frequency",
+        4.0,
+        "ZMP feedback: closed-loop natural frequency of the CoM tracking error (0 = off) [rad/s]",
+        low=0.0,
+        high=30.0,
+    ),
+    ParamSpec(
+        "zmp_feedback_damping", 1.0, "ZMP feedback: closed-loop damping ratio", low=0.1, high=5.0
+    ),
+    ParamSpec(
+        "zmp_feedback_leak",
+        0.1,
+        "ZMP feedback: pull of the torso offset back to zero, relative to the error "
+        "gain; a constant ZMP error is reduced to leak / (1 + leak) of itself",
+        low=0.0,
+        high=10.0,
+    ),
+    ParamSpec(
+        "zmp_feedback_limit",
+        0.04,
+        "bound on the horizontal torso (CoM) offset [m]",
+        low=0.0,
+        high=0.2,
+    ),
+    ParamSpec(
+        "min_contact_force",
+        50.0,
+        "vertical force below which a foot (or both) gives no measured ZMP [N]",
+        low=0.0,
+        high=10000.0,
+        low_open=True,
+    ),
+    ParamSpec("ik_max_iterations", 3, "Newton steps per tick (warm-started)", low=1, high=50),
+    ParamSpec(
+        "ik_initial_iterations",
+        50,
+        "Newton steps on the first tick, from the reference posture",
+        low=1,
+        high=500,
+    ),
+    ParamSpec(
+        "ik_tolerance",
+        1e-5,
+        "IK convergence: largest task error [m, rad]",
+        low=0.0,
+        high=1e-2,
+        low_open=True,
+    ),
+    ParamSpec(
+        "ik_unreachable_threshold",
+        1e-3,
+        "a residual above this flags the target unreachable [m, rad]",
+        low=0.0,
+        high=1.0,
+        low_open=True,
+    ),
+    ParamSpec(
+        "ik_damping", 1e-6, "Levenberg-Marquardt damping floor", low=0.0, high=1.0, low_open=True
+    ),
+    ParamSpec("ik_com_weight", 1.0, "CoM task weight (soles: 1)", low=0.0, high=1e3, low_open=True),
+    ParamSpec(
+        "ik_base_orientation_weight",
+        0.1,
+        "base orientation task weight (soles: 1)",
+        low=0.0,
+        high=1e3,
+        low_open=True,
+    ),
+    ParamSpec(
+        "base_linear_velocity_limit",
+        2.0,
+        "bound on the floating base's speed between ticks, per axis [m/s]",
+        low=0.0,
+        high=100.0,
+        low_open=True,
+    ),
+    ParamSpec(
+        "base_angular_velocity_limit",
+        4.0,
+        "bound on the floating base's angular speed between ticks, per axis [rad/s]",
+        low=0.0,
+        high=100.0,
+        low_open=True,
+    ),
+)
+
+
+@dataclass(frozen=True)
+class StabilizerParams:
+    robot: str
+    urdf_path: str
+    srdf_path: str
+    reference_posture: str
+    left_foot_frame: str
+    right_foot_frame: str
+    imu_frame: str
+    rate: float
+    sensor_timeout: float
+    inclination_gain: float
+    inclination_rate_gain: float
+    inclination_time_constant: float
+    inclination_limit: float
+    zmp_feedback_frequency: float
+    zmp_feedback_damping: float
+    zmp_feedback_leak: float
+    zmp_feedback_limit: float
+    min_contact_force: float
+    ik_max_iterations: int
+    ik_initial_iterations: int
+    ik_tolerance: float
+    ik_unreachable_threshold: float
+    ik_damping: float
+    ik_com_weight: float
+    ik_base_orientation_weight: float
+    base_linear_velocity_limit: float
+    base_angular_velocity_limit: float
+
+    @property
+    def dt(self) -> float:
+        return 1.0 / self.rate
+
+    @classmethod
+    def from_values(cls, values: dict[str, Any]) -> StabilizerParams:
+        """Validate ranges (``ParamSpec``) and cross-constraints; ``ValueError`` says why."""
+        v = validate(SPECS, values)
+        if v["srdf_path"] and not v["urdf_path"]:
+            raise ValueError("srdf_path is only used with urdf_path (set both, or neither)")
+        if v["urdf_path"] and v["reference_posture"] and not v["srdf_path"]:
+            raise ValueError(
+                f"reference_posture {v['reference_posture']!r} needs srdf_path with urdf_path "
+                "(or set reference_posture to '')"
+            )
+        if v["left_foot_frame"] == v["right_foot_frame"]:
+            raise ValueError("left_foot_frame and right_foot_frame must differ")
+        if v["sensor_timeout"] < 1.0 / v["rate"]:
+            raise ValueError(
+                f"sensor_timeout ({v['sensor_timeout']} s) must be at least one tick "
+                f"(1/rate = {1.0 / v['rate']:.4g} s)"
+            )
+        if v["ik_tolerance"] >= v["ik_unreachable_threshold"]:
+            raise ValueError("ik_tolerance must be below ik_unreachable_threshold")
+        if v["zmp_feedback_frequency"] * v["zmp_feedback_damping"] * 2.0 / v["rate"] > 0.5:
+            raise ValueError(
+                "zmp_feedback_frequency x damping too high for the rate (2 zeta omega dt must "
+                "stay below 0.5)"
+            )
+        if v["inclination_time_constant"] < 1.0 / v["rate"]:
+            raise ValueError("inclination_time_constant must be at least one tick (1/rate)")
+        return cls(**{f.name: v[f.name] for f in fields(cls)})
