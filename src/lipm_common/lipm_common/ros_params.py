@@ -9,7 +9,7 @@ accepted for a float parameter, as users expect, and then converted by the spec.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Mapping
 
 from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
 from rclpy.node import Node
@@ -37,9 +37,11 @@ class ParameterBinding[T]:
     """The node's parameters as one validated core object ``params`` of type ``T``.
 
     ``build`` turns the full name->value mapping into the core's parameter object and raises
-    ``ValueError`` for a bad combination. ``on_change(new, changed_names)`` may veto a run-time
-    change by returning a reason (for example "timing cannot change while walking"); when it
-    accepts, ``params`` is replaced and the callback may apply the change.
+    ``ValueError`` for a bad combination. ``defaults``, given the read-only values, returns
+    defaults for the other parameters (for example those of a gamepad profile).
+    ``on_change(new, changed_names)`` may veto a run-time change by returning a reason (for
+    example "timing cannot change while walking"); when it accepts, ``params`` is replaced and
+    the callback may apply the change.
     """
 
     def __init__(
@@ -48,30 +50,50 @@ class ParameterBinding[T]:
         specs: Iterable[ParamSpec],
         build: Callable[[dict[str, Value]], T],
         on_change: Callable[[T, set[str]], str | None] | None = None,
+        defaults: Callable[[dict[str, Value]], Mapping[str, Value]] | None = None,
     ) -> None:
         self._node = node
         self._specs = {s.name: s for s in specs}
         self._build = build
         self._on_change = on_change
         values: dict[str, Value] = {}
-        for spec in self._specs.values():
-            descriptor = ParameterDescriptor(
-                description=spec.description,
-                additional_constraints=_constraints(spec),
-                read_only=spec.read_only,
-                dynamic_typing=True,
-            )
-            raw = node.declare_parameter(spec.name, spec.default, descriptor).value
-            try:
-                values[spec.name] = spec.check(raw)
-            except ValueError as err:
-                raise ParameterError(f"invalid parameter {err}") from None
+        # Read-only parameters first: ``defaults`` may derive the others' defaults from them
+        # (a gamepad profile); a value the user sets still overrides what it derives.
+        ordered = sorted(self._specs.values(), key=lambda s: not s.read_only)
+        derived: Mapping[str, Value] | None = None if defaults else {}
+        for spec in ordered:
+            if derived is None and not spec.read_only:
+                derived = self._derive(defaults, values)
+            default = spec.default if derived is None else derived.get(spec.name, spec.default)
+            values[spec.name] = self._declare(spec, default)
         try:
             self.params: T = build(values)
         except ValueError as err:
             raise ParameterError(f"invalid parameters: {err}") from None
         self._values = values
         node.add_on_set_parameters_callback(self._on_set)
+
+    def _declare(self, spec: ParamSpec, default: Value) -> Value:
+        descriptor = ParameterDescriptor(
+            description=spec.description,
+            additional_constraints=_constraints(spec),
+            read_only=spec.read_only,
+            dynamic_typing=True,
+        )
+        raw = self._node.declare_parameter(spec.name, default, descriptor).value
+        try:
+            return spec.check(raw)
+        except ValueError as err:
+            raise ParameterError(f"invalid parameter {err}") from None
+
+    @staticmethod
+    def _derive(
+        defaults: Callable[[dict[str, Value]], Mapping[str, Value]], values: dict[str, Value]
+    ) -> Mapping[str, Value]:
+        try:
+            return defaults(values) or {}
+        except ValueError as err:
+            raise ParameterError(str(err)) from None
 
     @property
     def values(self) -> dict[str, Value]:

@@ -16,10 +16,11 @@ from typing import Any
 import yaml
 
 from lipm_common.param_spec import ParamSpec, Value, validate
+from lipm_common.paths import share_dir
 
 NODE_NAME = "teleop"
 DEFAULT_PROFILE = "game_controller"
-CONFIG_DIR = Path(__file__).resolve().parents[1] / "config"
+CONFIG_DIR = share_dir("lipm_teleop", __file__) / "config"
 
 _MAX_INDEX = 63  # sensor_msgs/Joy arrays are unbounded; no real pad comes near this
 
