@@ -1,0 +1,131 @@
+"""Scenario files: parsing, refusal with line numbers, rendering, and the shipped scenarios."""
+
+import pytest
+
+from lipm_teleop.mapping import Teleop
+from lipm_teleop.params import CONFIG_DIR, TeleopParams, load_params
+from lipm_teleop.scenario import (
+    PAD_SIZES,
+    RATE,
+    ScenarioError,
+    load_scenario,
+    parse_scenario,
+    render,
+)
+
+SCENARIOS = CONFIG_DIR / "scenarios"
+PROFILES = ("game_controller", "xbox", "ps4", "f710")
+
+
+def commands(name: str, profile: str):
+    params = load_params({"profile": profile})
+    teleop = Teleop(params)
+    samples = list(render(load_scenario(SCENARIOS / f"{name}.yaml"), params))
+    return params, samples, [(s.time, teleop.on_joy(s.time, s.axes, s.buttons)) for s in samples]
+
+
+@pytest.mark.parametrize("profile", PROFILES)
+def test_paper_experiment_through_the_mapping(profile: str) -> None:
+    _, samples, cmds = commands("paper_experiment", profile)
+    assert samples[0].time == 0.0 and samples[-1].time == pytest.approx(21.0)
+    assert len(samples) == 21 * RATE + 1
+    assert all(len(s.axes) == PAD_SIZES[profile][0] for s in samples)
+    assert all(len(s.buttons) == PAD_SIZES[profile][1] for s in samples)
+    walking = [(t, c) for t, c in cmds if c.walk]
+    assert walking[0][0] == pytest.approx(0.5)
+    assert walking[-1][0] < 15.7 and cmds[-1][1].walk is False
+    assert 14.5 < walking[-1][0] - walking[0][0] < 15.5  # 19 steps of 0.8 s
+    first_forward = next(t for t, c in walking if c.stride_x > 0.0)
+    first_turn = next(t for t, c in walking if c.turn != 0.0)
+    first_back = next(t for t, c in walking if c.stride_x < 0.0)
+    assert first_forward < first_turn < first_back
+    assert all(c.turn <= 0.0 for _, c in walking), "the paper's turn is to the right"
+    assert min(c.turn for _, c in walking) == pytest.approx(-0.34)
+    assert all(c.turn == 0.0 for t, c in walking if t >= first_back)
+    assert max(c.stride_x for _, c in walking) == pytest.approx(0.25)
+    assert min(c.stride_x for _, c in walking) == pytest.approx(-0.25)
+    assert all(-0.25 <= c.stride_x <= 0.25 and c.stride_y == 0.0 for _, c in walking)
+    assert len({round(c.stride_x, 3) for _, c in walking}) > 10, "strides ramp, not steps"
+
+
+@pytest.mark.parametrize("profile", PROFILES)
+def test_circle_is_pi_over_10_per_step_for_20_steps_or_more(profile: str) -> None:
+    _, _, cmds = commands("circle", profile)
+    walking = [(t, c) for t, c in cmds if c.walk]
+    held = [c for t, c in walking if 0.6 <= t <= 17.6]
+    assert all(c.turn == pytest.approx(3.14159265 / 10, abs=1e-3) for c in held)
+    assert all(c.stride_x == pytest.approx(0.15) for c in held)
+    assert (walking[-1][0] - walking[0][0]) / 0.8 >= 20
+
+
+def test_ramps_interpolate_and_buttons_hold_until_the_next_list() -> None:
+    text = """
+frames:
+  - time: 0.0
+    buttons: [enable, 7]
+  - time: 1.0
+    sticks: {stride_x: 0.0}
+    axes: {5: -1.0}
+  - time: 2.0
+    sticks: {stride_x: 1.0}
+    axes: {5: 1.0}
+  - time: 3.0
+    buttons: []
+"""
+    params = TeleopParams.from_values({"deadzone": 0.0, "profile": "custom"})
+    samples = {round(s.time, 3): s for s in render(parse_scenario(text, "t.yaml"), params)}
+    assert samples[0.5].axes[1] == 0.0 and samples[0.5].axes[5] == 0.0  # before first key
+    assert samples[1.5].axes[1] == pytest.approx(0.5)
+    assert samples[1.5].axes[5] == pytest.approx(0.0)
+    assert samples[3.0].axes[1] == 1.0  # held after the last key
+    assert samples[2.98].buttons[9] == 1 and samples[2.98].buttons[7] == 1
+    assert samples[3.0].buttons == (0,) * len(samples[3.0].buttons)
+    assert max(samples) == 3.0
+
+
+def test_logical_sticks_undo_the_deadzone_and_follow_the_scale_sign() -> None:
+    text = "frames:\n  - time: 0.0\n    sticks: {stride_x: 0.5, turn: -0.5}\n"
+    params = TeleopParams.from_values({"deadzone": 0.2, "scale_turn": -0.3})
+    (sample,) = render(parse_scenario(text, "t.yaml"), params)
+    assert sample.axes[1] == pytest.approx(0.2 + 0.5 * 0.8)
+    assert sample.axes[2] == pytest.approx(0.6)  # flipped: scale_turn is negative
+
+
+BAD = [
+    ("frames: [\n", 2, "not valid YAML"),
+    ("", 1, "empty scenario"),
+    ("frame: []\n", 1, "unknown key 'frame'"),
+    ("frames: []\n", 1, "non-empty list"),
+    ("frames:\n  - time: 1.0\n  - time: 0.5\n", 3, "not after"),
+    ("frames:\n  - sticks: {turn: 0.1}\n", 2, "without 'time'"),
+    ("frames:\n  - time: 0.0\n    sticks:\n      turn: 2.0\n", 4, "within [-1.0, 1.0]"),
+    ("frames:\n  - time: 0.0\n    sticks: {yaw: 0.1}\n", 3, "unknown key 'yaw'"),
+    ("frames:\n  - time: 0.0\n    buttons: [enable, jump]\n", 3, "unknown button 'jump'"),
+    ("frames:\n  - time: 0.0\n    buttons: enable\n", 3, "must be a list"),
+    ("frames:\n  - time: x\n", 2, "time must be a number"),
+    ("frames:\n  - time: 0.0\n    axes: {-1: 0.5}\n", 3, "index >= 0"),
+    ("duration: 1.0\nframes:\n  - time: 2.0\n", 1, "ends before the last frame"),
+]
+
+
+@pytest.mark.parametrize(("text", "line", "reason"), BAD)
+def test_malformed_scenario_is_refused_with_file_and_line(text: str, line: int, reason) -> None:
+    with pytest.raises(ScenarioError) as info:
+        parse_scenario(text, "bad.yaml")
+    message = str(info.value)
+    assert message.startswith(f"bad.yaml:{line}: "), message
+    assert reason in message
+
+
+def test_profile_dependent_errors_name_the_line(tmp_path) -> None:
+    path = tmp_path / "s.yaml"
+    path.write_text("frames:\n  - time: 0.0\n  - time: 1.0\n    axes: {2: 0.5}\n")
+    scenario = load_scenario(path)
+    with pytest.raises(ScenarioError, match=rf"{path}:3: axis 2 is stick turn"):
+        list(render(scenario, load_params({})))
+    list(render(scenario, load_params({"profile": "xbox"})))  # axis 2 is LT there: fine
+    path.write_text("frames:\n  - time: 0.0\n    sticks: {stride_y: 1.0}\n")
+    with pytest.raises(ScenarioError, match=r":2: .*maps no axis to stride_y"):
+        list(render(load_scenario(path), TeleopParams.from_values({"axis_stride_y": -1})))
+    with pytest.raises(ScenarioError, match="cannot read"):
+        load_scenario(tmp_path / "missing.yaml")
