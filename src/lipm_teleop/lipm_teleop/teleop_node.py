@@ -6,6 +6,8 @@ A command is published at once when it changes and at `rate` while Joy input is 
 
 from __future__ import annotations
 
+import math
+
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from lipm_msgs.msg import StepCommand
 from rclpy.node import Node
@@ -17,8 +19,13 @@ from lipm_common.node_main import run
 from lipm_common.param_spec import Value
 from lipm_common.ros_params import ParameterBinding
 from lipm_teleop.mapping import StepCommand as CoreCommand
-from lipm_teleop.mapping import Teleop
+from lipm_teleop.mapping import KIND_CLAMPED, KIND_NON_FINITE, KIND_SHORT, Teleop
 from lipm_teleop.params import NODE_NAME, SPECS, TeleopParams, load_params
+
+# Bad input repeats with every Joy message: warn about each kind at most this often. A timeout
+# or a resumption is logged every time it happens.
+THROTTLED = {KIND_SHORT, KIND_NON_FINITE, KIND_CLAMPED}
+NOTICE_THROTTLE_S = 5.0
 
 
 def _profile_defaults(read_only: dict[str, Value]) -> dict[str, Value]:
@@ -35,6 +42,7 @@ class TeleopNode(Node):
         p = self._binding.params
         self._teleop = Teleop(p)
         self._last_sent: CoreCommand | None = None
+        self._logged_at: dict[str, float] = {}
         qos = QoSProfile(depth=10)
         self._pub = self.create_publisher(StepCommand, "step_command", qos)
         self._pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", qos)
@@ -84,12 +92,15 @@ class TeleopNode(Node):
         )
 
     def _log_notices(self) -> None:
+        """Log each notice; bad-input warnings at most every 5 s per kind, others every time."""
+        now = self._now()
         for notice in self._teleop.take_notices():
+            if notice.kind in THROTTLED:
+                if now - self._logged_at.get(notice.kind, -math.inf) < NOTICE_THROTTLE_S:
+                    continue
+                self._logged_at[notice.kind] = now
             log = self.get_logger()
-            if notice.warning:
-                log.warn(notice.text, throttle_duration_sec=5.0)
-            else:
-                log.info(notice.text)
+            (log.warn if notice.warning else log.info)(notice.text)
 
     def _publish_diagnostics(self) -> None:
         c = self._teleop.counters
