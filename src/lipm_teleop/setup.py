@@ -23,5 +23,10 @@ setup(
     maintainer_email="lipm-walk@example.com",
     description="gamepad teleoperation of the walk and a scripted virtual gamepad",
     license="Apache-2.0",
-    entry_points={"console_scripts": ["teleop = lipm_teleop.teleop_node:main", "virtual_gamepad = lipm_teleop.virtual_gamepad_node:main"]},
+    entry_points={
+        "console_scripts": [
+            "teleop = lipm_teleop.teleop_node:main",
+            "virtual_gamepad = lipm_teleop.virtual_gamepad_node:main",
+        ]
+    },
 )
