@@ -1,4 +1,4 @@
-"""ament_python package lipm_stabilizer: stabilizer feedback, whole-body IK and feed-forward torques"""
+"""ament_python package lipm_stabilizer: feedback, whole-body IK and feed-forward torques."""
 
 from glob import glob
 

@@ -1,4 +1,4 @@
-"""ament_python package lipm_teleop: gamepad teleoperation of the walk and a scripted virtual gamepad"""
+"""ament_python package lipm_teleop: gamepad teleop of the walk and a virtual gamepad."""
 
 from glob import glob
 
