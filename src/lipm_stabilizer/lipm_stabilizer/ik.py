@@ -20,6 +20,7 @@ from scipy.linalg import lapack
 from .robot_model import RobotModel
 
 _LOCAL = pin.ReferenceFrame.LOCAL
+_POSITION = pin.KinematicLevel.POSITION
 _AT_LIMIT = 1e-9  # a joint this close to a URDF limit counts as a limit hit
 # task rows: left position, left rotation, right position, right rotation, CoM, base rotation
 _TASK_STARTS = np.arange(0, 18, 3)
@@ -85,6 +86,7 @@ class WholeBodyIK:
         self._e = np.zeros(18)
         self._diag = np.diag_indices(m.nv)
         self._q: np.ndarray | None = None
+        self._last_step = np.zeros(m.nv)  # tangent-space motion of the last tick
 
     @property
     def previous(self) -> np.ndarray | None:
@@ -93,20 +95,26 @@ class WholeBodyIK:
 
     def reset(self) -> None:
         self._q = None
+        self._last_step = np.zeros(self._m.nv)
 
-    def _evaluate(
+    def _errors(
         self, q: np.ndarray, left: pin.SE3, right: pin.SE3, com: np.ndarray, rot: np.ndarray
     ) -> None:
-        """Kinematics, Jacobians and task errors at ``q`` into ``self._J`` / ``self._e``."""
-        m, d, e, J = self._m, self._d, self._e, self._J
-        pin.computeJointJacobians(m, d, q)
-        J[12:15] = pin.jacobianCenterOfMass(m, d, False)
+        """Kinematics and task errors at ``q`` into ``self._e``."""
+        m, d, e = self._m, self._d, self._e
+        pin.forwardKinematics(m, d, q)
         for row, fid, target in ((0, self._lf, left), (6, self._rf, right)):
-            oMf = pin.updateFramePlacement(m, d, fid)
-            e[row : row + 6] = pin.log6(oMf.actInv(target)).vector
-            J[row : row + 6] = pin.getFrameJacobian(m, d, fid, _LOCAL)
-        e[12:15] = com - d.com[0]
+            e[row : row + 6] = pin.log6(pin.updateFramePlacement(m, d, fid).actInv(target)).vector
+        e[12:15] = com - pin.centerOfMass(m, d, _POSITION, False)
         e[15:18] = pin.log3(d.oMi[1].rotation.T @ rot)
+
+    def _jacobians(self) -> None:
+        """Task Jacobians at the configuration of the last ``_errors`` into ``self._J``."""
+        m, d, J = self._m, self._d, self._J
+        pin.computeJointJacobians(m, d)
+        J[12:15] = pin.jacobianCenterOfMass(m, d, False)
+        J[0:6] = pin.getFrameJacobian(m, d, self._lf, _LOCAL)
+        J[6:12] = pin.getFrameJacobian(m, d, self._rf, _LOCAL)
 
     def _step(self, lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, bool]:
         """Box-constrained weighted LM step: clamp the violators and re-solve the rest.
@@ -145,17 +153,21 @@ class WholeBodyIK:
         """One tick: targets for both soles, the CoM and the base orientation."""
         s = self._s
         start = self._q
-        q = (self._q_ref if start is None else start).copy()
-        iterations = s.initial_iterations if start is None else s.max_iterations
-        # nothing published yet: no motion bound
+        # nothing published yet: start from the reference posture, no motion bound
         bound = np.full(self._m.nv, np.inf) if start is None else self._vmax * dt
-        moved = np.zeros(self._m.nv)  # accumulated step this tick (tangent space)
+        if start is None:
+            q, moved, iterations = self._q_ref.copy(), np.zeros(self._m.nv), s.initial_iterations
+        else:  # warm start: the previous solution moved on at its last velocity
+            moved = np.clip(self._last_step, -bound, bound)
+            moved[6:] = np.clip(start[7:] + moved[6:], self._qmin, self._qmax) - start[7:]
+            q, iterations = pin.integrate(self._m, start, moved), s.max_iterations
         velocity_limited = False
         done = 0
         for done in range(iterations + 1):
-            self._evaluate(q, left, right, com, base_rotation)
+            self._errors(q, left, right, com, base_rotation)
             if done == iterations or np.abs(self._e).max() < s.tolerance:
                 break
+            self._jacobians()
             lo, hi = -bound - moved, bound - moved
             lo[6:] = np.maximum(lo[6:], self._qmin - q[7:])
             hi[6:] = np.minimum(hi[6:], self._qmax - q[7:])
@@ -166,6 +178,7 @@ class WholeBodyIK:
             if clamped:  # land exactly on the limits despite rounding
                 np.clip(q[7:], self._qmin, self._qmax, out=q[7:])
                 velocity_limited |= bool((np.abs(moved) >= bound - 1e-12).any())
+        self._last_step = moved
         norms = np.sqrt(np.add.reduceat(self._e * self._e, _TASK_STARTS))
         foot_pos, foot_rot = max(norms[0], norms[2]), max(norms[1], norms[3])
         joints = q[7:]

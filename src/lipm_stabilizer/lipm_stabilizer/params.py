@@ -121,8 +121,9 @@ SPECS: tuple[ParamSpec, ...] = (
     ),
     ParamSpec(
         "ik_tolerance",
-        1e-5,
-        "IK convergence: largest task error [m, rad]",
+        1e-7,
+        "IK convergence: largest task error [m, rad] (tight: the published velocities and "
+        "feed-forward accelerations are finite differences of the solutions)",
         low=0.0,
         high=1e-2,
         low_open=True,

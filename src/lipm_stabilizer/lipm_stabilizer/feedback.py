@@ -1,0 +1,119 @@
+"""The paper's two stabilizer loops (4.2), free of any robot model.
+
+Body inclination control: the soles in contact are rotated about the reference ZMP by a
+correction that follows K x tilt (+ K_d x tilt rate) through a first-order lag and is clipped;
+rotating the ground under the robot by +theta is, for the legs, the body leaning by -theta, so
+the correction opposes the measured tilt like an inverted pendulum pushed back upright.
+
+ZMP feedback: the horizontal torso (CoM target) offset dx is a second-order state driven by
+the LIPM tracking error. From p = x - x_ddot / omega^2, the real CoM error follows from the
+measured ZMP error and the commanded offset acceleration u = dx_ddot:
+e_x = e_p + u / omega^2, and the law u = -k1 e_x - k2 dx_dot - k0 dx places the poles of the
+tracking error at s^2 + k2 s + k1 (k1 = w^2, k2 = 2 zeta w) with a leak k0 = leak k1 that
+brings dx back to zero. Without a measurement e_x is estimated by dx alone (no disturbance),
+so the offset returns to zero along the same stable dynamics.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class WorldWrench:
+    """One foot's measured wrench in world axes: force, moment about the world origin, and the
+    height of that foot's sole (the ground under it)."""
+
+    force: np.ndarray
+    moment: np.ndarray
+    ground_height: float
+
+
+def zmp_from_wrenches(wrenches: Sequence[WorldWrench], min_force: float) -> np.ndarray | None:
+    """Centre of pressure on the ground of the summed wrenches (single or double support).
+
+    The ground height is the force-weighted sole height. None when the total vertical force is
+    below ``min_force`` (no contact to speak of).
+    """
+    force = sum((w.force for w in wrenches), np.zeros(3))
+    moment = sum((w.moment for w in wrenches), np.zeros(3))
+    if force[2] < min_force:
+        return None
+    weights = np.array([max(w.force[2], 0.0) for w in wrenches])
+    z = float(weights @ np.array([w.ground_height for w in wrenches]) / weights.sum())
+    # moment about (px, py, z) has no horizontal part:
+    # M_x - (py F_z - z F_y) = 0,  M_y - (z F_x - px F_z) = 0
+    return np.array(
+        [(z * force[0] - moment[1]) / force[2], (moment[0] + z * force[1]) / force[2], z]
+    )
+
+
+def tilt_of(measured: np.ndarray, desired: np.ndarray) -> np.ndarray:
+    """Horizontal rotation vector (world x, y) that takes the desired body z axis onto the
+    measured one: +y = leaning forward (toward +x), +x = leaning toward -y."""
+    zd, zm = desired[:, 2], measured[:, 2]
+    axis = np.cross(zd, zm)
+    s = float(np.linalg.norm(axis))
+    if s < 1e-15:
+        return np.zeros(2)
+    angle = float(np.arctan2(s, zd @ zm))
+    return axis[:2] * (angle / s)
+
+
+class InclinationControl:
+    """theta follows target = K tilt + K_d tilt_rate with time constant T, |theta_i| <= limit.
+
+    T d(theta)/dt = target - theta: with no IMU data the target is zero and theta leaks away.
+    """
+
+    def __init__(self, gain: float, rate_gain: float, time_constant: float, limit: float):
+        self._k, self._kd, self._T, self._limit = gain, rate_gain, time_constant, limit
+        self.theta = np.zeros(2)
+
+    def update(
+        self, tilt: np.ndarray | None, tilt_rate: np.ndarray | None, dt: float
+    ) -> np.ndarray:
+        if tilt is None or tilt_rate is None:
+            if not self.theta.any():
+                return self.theta
+            target = np.zeros(2)
+        else:
+            target = self._k * tilt + self._kd * tilt_rate
+        self.theta = self.theta + (target - self.theta) * (1.0 - np.exp(-dt / self._T))
+        np.clip(self.theta, -self._limit, self._limit, out=self.theta)
+        return self.theta
+
+
+class ZmpFeedback:
+    """Horizontal torso offset from the LIPM tracking error, per world axis (x, y)."""
+
+    def __init__(self, frequency: float, damping: float, leak: float, limit: float):
+        self._k1 = frequency**2
+        self._k2 = 2.0 * damping * frequency
+        self._k0 = leak * self._k1
+        self._limit = limit
+        self.offset = np.zeros(2)  # dx
+        self.velocity = np.zeros(2)  # dx_dot
+        self.acceleration = np.zeros(2)  # u = dx_ddot of the last tick
+
+    def update(self, zmp_error: np.ndarray | None, omega2: float, dt: float) -> np.ndarray:
+        """Advance one tick; ``zmp_error`` = measured - reference ZMP (x, y) or None."""
+        if zmp_error is None:
+            if not (self.offset.any() or self.velocity.any()):
+                return self.offset
+            com_error = self.offset
+        else:
+            com_error = zmp_error + self.acceleration / omega2
+        u = -self._k1 * com_error - self._k2 * self.velocity - self._k0 * self.offset
+        velocity = self.velocity + u * dt
+        offset = self.offset + velocity * dt
+        beyond = np.abs(offset) > self._limit
+        if beyond.any():  # saturate without winding up
+            offset = np.clip(offset, -self._limit, self._limit)
+            velocity = np.where(beyond, 0.0, velocity)
+            u = np.where(beyond, (velocity - self.velocity) / dt, u)
+        self.acceleration, self.velocity, self.offset = u, velocity, offset
+        return self.offset

@@ -1,0 +1,100 @@
+"""Feed-forward joint torques of the planned motion: tau = RNEA(q, v, a) - sum_i J_i' w_i.
+
+The total contact force comes from the centroidal dynamics of the plan, F = m (c_ddot - g),
+acting at the reference ZMP (no moment about it). It is split between the feet by the ZMP:
+all on the support foot in single support; in double support in the ratio of the ZMP's
+position along the segment between the two soles, each foot's centre of pressure shifted by
+the ZMP's offset from that segment, so that the two wrenches together have no moment about the
+ZMP. Wrenches are expressed at each sole frame's origin in world axes, the dual of Pinocchio's
+LOCAL_WORLD_ALIGNED frame Jacobian.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from .robot_model import RobotModel
+
+SUPPORT_DOUBLE, SUPPORT_LEFT, SUPPORT_RIGHT = 0, 1, 2
+_LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+
+
+def left_share(zmp: np.ndarray, left: np.ndarray, right: np.ndarray) -> float:
+    """Fraction of the load on the left foot in double support: the ZMP's position along the
+    horizontal segment right sole -> left sole, clipped to [0, 1]."""
+    axis = (left - right)[:2]
+    length2 = float(axis @ axis)
+    if length2 < 1e-12:
+        return 0.5
+    return float(np.clip((zmp - right)[:2] @ axis / length2, 0.0, 1.0))
+
+
+def split_contact_wrench(
+    support: int, zmp: np.ndarray, force: np.ndarray, left: np.ndarray, right: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Wrenches (force, moment about the sole origin; world axes) on the left and right soles
+    whose sum is ``force`` acting at ``zmp``. ``left``/``right`` are the sole origins."""
+    share = {SUPPORT_LEFT: 1.0, SUPPORT_RIGHT: 0.0}.get(support)
+    if share is None:
+        share = left_share(zmp, left, right)
+    offset = zmp - (share * left + (1.0 - share) * right)  # CoP offset from the sole origin
+    wrenches = []
+    for s in (share, 1.0 - share):
+        f = s * force
+        wrenches.append(np.concatenate([f, np.cross(offset, f)]))
+    return wrenches[0], wrenches[1]
+
+
+@dataclass(frozen=True)
+class FeedForwardResult:
+    tau: np.ndarray  # per actuated joint, clipped to the URDF effort limits
+    left_wrench: np.ndarray  # 6, at the sole origin, world axes
+    right_wrench: np.ndarray
+    worst_effort_ratio: float  # max |tau| / effort limit before clipping
+    effort_clipped: int  # joints clipped this tick
+    base_residual: float  # |free-flyer rows of RNEA - J' w|: plan vs centroidal dynamics
+
+
+class FeedForward:
+    """Inverse dynamics on the whole-body model (every actuated joint)."""
+
+    def __init__(self, robot: RobotModel) -> None:
+        self._robot = robot
+        self._m = robot.full
+        self._d = self._m.createData()
+        self._limits = self._m.effortLimit[6:].copy()
+        self._gravity = self._m.gravity.linear.copy()
+
+    def compute(
+        self,
+        q: np.ndarray,
+        v: np.ndarray,
+        a: np.ndarray,
+        support: int,
+        zmp: np.ndarray,
+        com_acceleration: np.ndarray,
+    ) -> FeedForwardResult:
+        """Torques for the whole-body state (q, v, a) with the plan's contact wrenches."""
+        m, d, r = self._m, self._d, self._robot
+        force = r.mass * (com_acceleration - self._gravity)
+        pin.computeJointJacobians(m, d, q)
+        frames = (r.left_frame_full, r.right_frame_full)
+        origins = [pin.updateFramePlacement(m, d, f).translation for f in frames]
+        wrenches = split_contact_wrench(support, zmp, force, origins[0], origins[1])
+        tau = pin.rnea(m, d, q, v, a).copy()
+        for fid, w in zip(frames, wrenches, strict=True):
+            tau -= pin.getFrameJacobian(m, d, fid, _LWA).T @ w
+        joints = tau[6:]
+        ratio = np.abs(joints) / self._limits
+        clipped = np.clip(joints, -self._limits, self._limits)
+        return FeedForwardResult(
+            tau=clipped,
+            left_wrench=wrenches[0],
+            right_wrench=wrenches[1],
+            worst_effort_ratio=float(ratio.max()),
+            effort_clipped=int(np.count_nonzero(ratio > 1.0)),
+            base_residual=float(np.linalg.norm(tau[:6])),
+        )

@@ -1,0 +1,321 @@
+"""Per-tick stabilizer pipeline (paper 4.2): feedback -> corrected targets -> IK -> torques.
+
+``Stabilizer.update`` takes one walk-target sample and returns the whole-body joint command.
+Sensor data (``set_imu``, ``set_wrench``) is optional: without it, or when it is older than
+``sensor_timeout`` at the target's stamp, the feedback states relax to zero and the output is
+the pure feed-forward IK (bit-for-bit when no sensor data ever arrived).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import pinocchio as pin
+
+from .feedback import InclinationControl, WorldWrench, ZmpFeedback, tilt_of, zmp_from_wrenches
+from .feedforward import SUPPORT_LEFT, SUPPORT_RIGHT, FeedForward
+from .ik import IKSettings, WholeBodyIK
+from .params import StabilizerParams
+from .robot_model import RobotModel, load_robot, resolve_robot_files
+
+SIDES = ("left", "right")
+
+
+def _vector(value: Any, size: int, name: str) -> np.ndarray:
+    arr = np.asarray(value, dtype=float).reshape(-1)
+    if arr.size != size or not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be {size} finite numbers (got {value!r})")
+    return arr
+
+
+def _unit_quaternion(value: Any, name: str) -> np.ndarray:
+    quat = _vector(value, 4, name)
+    norm = float(np.linalg.norm(quat))
+    if abs(norm - 1.0) > 0.1:
+        raise ValueError(f"{name} must be a unit quaternion x, y, z, w (norm {norm:.3g})")
+    return quat / norm
+
+
+def _rotation(quat_xyzw: np.ndarray) -> np.ndarray:
+    x, y, z, w = quat_xyzw
+    return pin.Quaternion(w, x, y, z).toRotationMatrix()
+
+
+@dataclass(frozen=True)
+class Target:
+    """One walk-target sample (the core's view of lipm_msgs/WalkTarget).
+
+    Construction validates and normalizes; ``ValueError`` on bad input.
+    """
+
+    stamp: float
+    support: int  # 0 double, 1 left, 2 right
+    com: np.ndarray
+    com_velocity: np.ndarray
+    com_acceleration: np.ndarray
+    zmp: np.ndarray
+    left_foot: tuple[np.ndarray, np.ndarray]  # position, quaternion x, y, z, w
+    right_foot: tuple[np.ndarray, np.ndarray]
+    base_orientation: np.ndarray  # quaternion x, y, z, w
+
+    def __post_init__(self) -> None:
+        if not math.isfinite(self.stamp):
+            raise ValueError(f"stamp must be finite (got {self.stamp})")
+        if self.support not in (0, SUPPORT_LEFT, SUPPORT_RIGHT):
+            raise ValueError(f"support must be 0, 1 or 2 (got {self.support!r})")
+        for name in ("com", "com_velocity", "com_acceleration", "zmp"):
+            object.__setattr__(self, name, _vector(getattr(self, name), 3, name))
+        for name in ("left_foot", "right_foot"):
+            pos, quat = getattr(self, name)
+            pair = (_vector(pos, 3, f"{name} position"), _unit_quaternion(quat, name))
+            object.__setattr__(self, name, pair)
+        quat = _unit_quaternion(self.base_orientation, "base_orientation")
+        object.__setattr__(self, "base_orientation", quat)
+        if self.com[2] - self.zmp[2] < 0.05:
+            raise ValueError("com must be at least 5 cm above the zmp")
+
+
+@dataclass(frozen=True)
+class Output:
+    joint_names: list[str]  # every actuated joint, URDF names
+    q: np.ndarray
+    v: np.ndarray
+    tau: np.ndarray  # feed-forward effort, clipped to the URDF limits
+    base_position: np.ndarray
+    base_orientation: np.ndarray  # x, y, z, w
+    measured_zmp: np.ndarray | None
+    diagnostics: dict[str, Any]
+
+
+@dataclass(frozen=True)
+class _Imu:
+    stamp: float
+    base_rotation: np.ndarray  # measured orientation of the floating base
+    angular_velocity: np.ndarray  # world axes
+
+
+@dataclass(frozen=True)
+class _Wrench:
+    side: str
+    stamp: float
+    frame_id: int
+    force: np.ndarray  # sensor frame
+    torque: np.ndarray
+
+
+def load(params: StabilizerParams) -> RobotModel:
+    """The robot model the parameters name."""
+    urdf, srdf = resolve_robot_files(params.robot, params.urdf_path, params.srdf_path)
+    return load_robot(
+        urdf, srdf, params.reference_posture, params.left_foot_frame, params.right_foot_frame
+    )
+
+
+class Stabilizer:
+    """Feedback + IK + feed-forward torques, one ``update`` per walk target."""
+
+    def __init__(self, params: StabilizerParams) -> None:
+        self.params = p = params
+        self.robot = r = load(params)
+        self._ik = WholeBodyIK(
+            r,
+            IKSettings(
+                damping=p.ik_damping,
+                com_weight=p.ik_com_weight,
+                base_orientation_weight=p.ik_base_orientation_weight,
+                tolerance=p.ik_tolerance,
+                unreachable_threshold=p.ik_unreachable_threshold,
+                max_iterations=p.ik_max_iterations,
+                initial_iterations=p.ik_initial_iterations,
+                base_linear_velocity_limit=p.base_linear_velocity_limit,
+                base_angular_velocity_limit=p.base_angular_velocity_limit,
+            ),
+        )
+        self._ff = FeedForward(r)
+        self._inclination = InclinationControl(
+            p.inclination_gain,
+            p.inclination_rate_gain,
+            p.inclination_time_constant,
+            p.inclination_limit,
+        )
+        self._zmp = ZmpFeedback(
+            p.zmp_feedback_frequency,
+            p.zmp_feedback_damping,
+            p.zmp_feedback_leak,
+            p.zmp_feedback_limit,
+        )
+        data = r.full.createData()
+        pin.framesForwardKinematics(r.full, data, r.q_ref_full)
+        imu_id = r.frame_id(p.imu_frame)
+        # imu -> base rotation at the reference posture (the IK keeps the torso there)
+        self._imu_to_base = data.oMf[imu_id].rotation.T @ data.oMi[1].rotation
+        self._sensor_data = r.full.createData()
+        self._sole_frame = {"left": r.left_frame_full, "right": r.right_frame_full}
+        self._foot_joint = {s: r.full.frames[f].parentJoint for s, f in self._sole_frame.items()}
+        self._imu: _Imu | None = None
+        self._wrench: dict[str, _Wrench] = {}
+        self._contact = np.ones(2)  # ramped contact weight of each foot for inclination control
+        self._q_prev: np.ndarray | None = None  # reduced
+        self._v_prev: np.ndarray | None = None
+        self._q_full_prev: np.ndarray | None = None
+        self._stamp_prev: float | None = None
+        self.rejected_imu = 0
+        self.rejected_wrench = 0
+        self.unreachable_ticks = 0
+
+    # ---- sensor input -------------------------------------------------------------------------
+    def set_imu(self, stamp: float, orientation_xyzw: Any, angular_velocity: Any) -> bool:
+        """IMU sample (orientation of ``imu_frame`` in the world, angular velocity in that
+        frame). False (and counted) if it is not finite or not a unit quaternion."""
+        try:
+            if not math.isfinite(stamp):
+                raise ValueError("stamp")
+            rot = _rotation(_unit_quaternion(orientation_xyzw, "orientation"))
+            omega = rot @ _vector(angular_velocity, 3, "angular_velocity")
+        except (ValueError, TypeError):
+            self.rejected_imu += 1
+            return False
+        self._imu = _Imu(float(stamp), rot @ self._imu_to_base, omega)
+        return True
+
+    def set_wrench(self, side: str, stamp: float, frame: str, force: Any, torque: Any) -> bool:
+        """Foot force/torque sample of ``side`` in model frame ``frame`` (a frame fixed to that
+        foot), the ground's wrench on the robot about the frame origin. False (and counted) if
+        not finite, of an unknown side, or in a frame not attached to that foot."""
+        try:
+            if side not in SIDES or not math.isfinite(stamp):
+                raise ValueError("side/stamp")
+            fid = self.robot.frame_id(frame)
+            if self.robot.full.frames[fid].parentJoint != self._foot_joint[side]:
+                raise ValueError(f"frame {frame!r} is not attached to the {side} foot")
+            sample = _Wrench(
+                side, float(stamp), fid, _vector(force, 3, "force"), _vector(torque, 3, "torque")
+            )
+        except (ValueError, TypeError):
+            self.rejected_wrench += 1
+            return False
+        self._wrench[side] = sample
+        return True
+
+    def _fresh(self, stamp: float, sample_stamp: float) -> bool:
+        return stamp - sample_stamp <= self.params.sensor_timeout
+
+    def _measured_zmp(self, stamp: float) -> np.ndarray | None:
+        """ZMP from the fresh foot wrenches, placed with the FK of the previous output."""
+        fresh = [w for w in self._wrench.values() if self._fresh(stamp, w.stamp)]
+        if not fresh or self._q_full_prev is None:
+            return None
+        m, d = self.robot.full, self._sensor_data
+        pin.forwardKinematics(m, d, self._q_full_prev)
+        world = []
+        for w in fresh:
+            oMs = pin.updateFramePlacement(m, d, w.frame_id)
+            force = oMs.rotation @ w.force
+            moment = oMs.rotation @ w.torque + np.cross(oMs.translation, force)
+            sole = self._sole_frame[w.side]
+            ground = pin.updateFramePlacement(m, d, sole).translation[2]
+            world.append(WorldWrench(force, moment, float(ground)))
+        return zmp_from_wrenches(world, self.params.min_contact_force)
+
+    # ---- per tick -----------------------------------------------------------------------------
+    def _dt(self, stamp: float) -> float:
+        prev = self._stamp_prev
+        step = stamp - prev if prev is not None else 0.0
+        return step if 0.0 < step <= 10.0 * self.params.dt else self.params.dt
+
+    def _foot_targets(self, target: Target, theta: np.ndarray, dt: float) -> list[pin.SE3]:
+        """Sole targets, the contacting ones rotated about the reference ZMP by theta."""
+        contact = np.array(
+            [target.support != SUPPORT_RIGHT, target.support != SUPPORT_LEFT], dtype=float
+        )
+        ramp = dt / self.params.inclination_time_constant
+        self._contact += np.clip(contact - self._contact, -ramp, ramp)
+        feet = []
+        for (pos, quat), weight in zip(
+            (target.left_foot, target.right_foot), self._contact, strict=True
+        ):
+            rot = _rotation(quat)
+            if theta.any() and weight > 0.0:
+                tilt = pin.exp3(np.array([theta[0], theta[1], 0.0]) * weight)
+                pos = target.zmp + tilt @ (pos - target.zmp)
+                rot = tilt @ rot
+            feet.append(pin.SE3(rot, pos))
+        return feet
+
+    def update(self, target: Target) -> Output:
+        """One tick: the joint command for ``target``."""
+        start = time.perf_counter()
+        r = self.robot
+        dt = self._dt(target.stamp)
+        base_rot = _rotation(target.base_orientation)
+
+        imu = self._imu
+        if imu is not None and self._fresh(target.stamp, imu.stamp):
+            theta = self._inclination.update(
+                tilt_of(imu.base_rotation, base_rot), imu.angular_velocity[:2], dt
+            )
+        else:
+            theta = self._inclination.update(None, None, dt)
+        zmp = self._measured_zmp(target.stamp)
+        omega2 = r.gravity / (target.com[2] - target.zmp[2])
+        error = None if zmp is None else (zmp - target.zmp)[:2]
+        offset = self._zmp.update(error, omega2, dt)
+
+        left, right = self._foot_targets(target, theta, dt)
+        com = target.com
+        com_acc = target.com_acceleration
+        if offset.any():
+            com = com + np.array([offset[0], offset[1], 0.0])
+            acc = self._zmp.acceleration
+            com_acc = com_acc + np.array([acc[0], acc[1], 0.0])
+        ik_start = time.perf_counter()
+        res = self._ik.solve(left, right, com, base_rot, dt)
+        ik_time = time.perf_counter() - ik_start
+
+        q = res.q
+        if self._q_prev is None or self._v_prev is None:
+            v = np.zeros(r.reduced.nv)
+            a = np.zeros(r.reduced.nv)
+        else:
+            v = pin.difference(r.reduced, self._q_prev, q) / dt
+            a = (v - self._v_prev) / dt
+        q_full = r.full_q(q)
+        ff = self._ff.compute(q_full, r.full_v(v), r.full_v(a), target.support, target.zmp, com_acc)
+        self._q_prev, self._v_prev, self._q_full_prev = q, v, q_full
+        self._stamp_prev = target.stamp
+        self.unreachable_ticks += res.unreachable
+
+        diagnostics = {
+            "foot_position_error": res.foot_position_error,
+            "foot_orientation_error": res.foot_orientation_error,
+            "com_error": res.com_error,
+            "base_orientation_error": res.base_orientation_error,
+            "ik_iterations": res.iterations,
+            "limit_hits": res.limit_hits,
+            "velocity_limited": res.velocity_limited,
+            "unreachable": res.unreachable,
+            "unreachable_ticks": self.unreachable_ticks,
+            "rejected_imu": self.rejected_imu,
+            "rejected_wrench": self.rejected_wrench,
+            "inclination_correction": theta.copy(),
+            "com_offset": offset.copy(),
+            "worst_effort_ratio": ff.worst_effort_ratio,
+            "effort_clipped": ff.effort_clipped,
+            "dynamics_residual": ff.base_residual,
+            "ik_time": ik_time,
+            "compute_time": time.perf_counter() - start,
+        }
+        return Output(
+            joint_names=list(r.joint_names),
+            q=q_full[7:].copy(),
+            v=r.full_v(v)[6:],
+            tau=ff.tau,
+            base_position=q_full[0:3].copy(),
+            base_orientation=q_full[3:7].copy(),
+            measured_zmp=zmp,
+            diagnostics=diagnostics,
+        )
