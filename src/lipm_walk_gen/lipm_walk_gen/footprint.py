@@ -1,0 +1,111 @@
+"""Sole rectangles seen from above: corners, support polygons, rectangle-to-rectangle distance.
+
+A sole is a foot_length x foot_width rectangle centred on the ankle's ground projection and
+turned by the foot's yaw (Talos: the 0.21 x 0.13 m sole box sits under the ankle). Functions
+are vectorised over leading array axes because the tests check every 200 Hz sample at once.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+_UNIT_CORNERS = np.array([[1.0, 1.0], [-1.0, 1.0], [-1.0, -1.0], [1.0, -1.0]]) * 0.5
+
+
+def corners(xy: np.ndarray, yaw: np.ndarray, length: float, width: float) -> np.ndarray:
+    """Corners (..., 4, 2), counter-clockwise, of rectangles at ``xy`` (..., 2), ``yaw`` (...)."""
+    xy, yaw = np.asarray(xy, dtype=float), np.asarray(yaw, dtype=float)
+    local = _UNIT_CORNERS * np.array([length, width])
+    c, s = np.cos(yaw)[..., None], np.sin(yaw)[..., None]
+    x = xy[..., None, 0] + c * local[:, 0] - s * local[:, 1]
+    y = xy[..., None, 1] + s * local[:, 0] + c * local[:, 1]
+    return np.stack([x, y], axis=-1)
+
+
+def _point_segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    ab = b - a
+    t = np.clip(np.sum((p - a) * ab, axis=-1) / np.sum(ab * ab, axis=-1), 0.0, 1.0)
+    return np.linalg.norm(p - (a + t[..., None] * ab), axis=-1)
+
+
+def _separated(ca: np.ndarray, cb: np.ndarray) -> np.ndarray:
+    """Separating-axis test for convex quadrilaterals (..., 4, 2): True where disjoint."""
+    out = np.zeros(ca.shape[:-2], dtype=bool)
+    for poly in (ca, cb):
+        for k in range(2):
+            edge = poly[..., k + 1, :] - poly[..., k, :]
+            axis = np.stack([-edge[..., 1], edge[..., 0]], axis=-1)[..., None, :]
+            pa, pb = np.sum(ca * axis, axis=-1), np.sum(cb * axis, axis=-1)
+            out |= (pa.max(-1) < pb.min(-1)) | (pb.max(-1) < pa.min(-1))
+    return out
+
+
+def rectangle_distance(
+    xy_a: np.ndarray,
+    yaw_a: np.ndarray,
+    xy_b: np.ndarray,
+    yaw_b: np.ndarray,
+    length: float,
+    width: float,
+) -> np.ndarray:
+    """Distance between two sole rectangles seen from above (0 where they overlap)."""
+    ca, cb = corners(xy_a, yaw_a, length, width), corners(xy_b, yaw_b, length, width)
+    ea, eb = np.roll(ca, -1, axis=-2), np.roll(cb, -1, axis=-2)
+    d_ab = _point_segment_distance(ca[..., :, None, :], cb[..., None, :, :], eb[..., None, :, :])
+    d_ba = _point_segment_distance(cb[..., :, None, :], ca[..., None, :, :], ea[..., None, :, :])
+    flat = (*ca.shape[:-2], 16)
+    d = np.minimum(d_ab.reshape(flat).min(-1), d_ba.reshape(flat).min(-1))
+    return np.where(_separated(ca, cb), d, 0.0)
+
+
+def convex_hull(points: np.ndarray) -> np.ndarray:
+    """Counter-clockwise convex hull (K, 2) of points (M, 2) (Andrew's monotone chain)."""
+    pts = sorted({(float(x), float(y)) for x, y in np.asarray(points)})
+    if len(pts) < 3:
+        return np.array(pts)
+
+    def half(seq: list[tuple[float, float]]) -> list[tuple[float, float]]:
+        chain: list[tuple[float, float]] = []
+        for p in seq:
+            while len(chain) >= 2:
+                (ox, oy), (ax, ay) = chain[-2], chain[-1]
+                if (ax - ox) * (p[1] - oy) - (ay - oy) * (p[0] - ox) > 0.0:
+                    break
+                chain.pop()
+            chain.append(p)
+        return chain
+
+    lower, upper = half(pts), half(pts[::-1])
+    return np.array(lower[:-1] + upper[:-1])
+
+
+def convex_margin(hull: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """Signed distance from points (..., 2) to the boundary of a CCW hull: > 0 inside."""
+    a, b = hull, np.roll(hull, -1, axis=0)
+    edge = b - a
+    normal = np.stack([-edge[:, 1], edge[:, 0]], axis=-1) / np.linalg.norm(edge, axis=-1)[:, None]
+    rel = np.asarray(points, dtype=float)[..., None, :] - a
+    return np.min(np.sum(rel * normal, axis=-1), axis=-1)
+
+
+def support_polygon(
+    feet: list[tuple[float, float, float]], length: float, width: float
+) -> np.ndarray:
+    """Convex hull of the sole rectangles of the given feet (x, y, yaw)."""
+    pts = np.concatenate(
+        [corners(np.array([x, y]), np.array(yaw), length, width) for x, y, yaw in feet]
+    )
+    return convex_hull(pts)
+
+
+def lateral_clearance(relative_yaw: float, length: float, width: float, separation: float) -> float:
+    """Smallest lateral ankle offset, in the support foot's frame, that keeps the soles apart.
+
+    A foot turned by ``relative_yaw`` reaches (L/2)|sin| + (W/2)|cos| to the side; if its ankle
+    is at least W/2 + separation beyond that from the support ankle, a line parallel to the
+    support sole separates the two with a gap >= separation, whatever the forward offset.
+    """
+    reach = 0.5 * length * abs(math.sin(relative_yaw)) + 0.5 * width * abs(math.cos(relative_yaw))
+    return 0.5 * width + separation + reach

@@ -1,0 +1,336 @@
+"""The stateful real-time pattern generator (paper section 3, Fig. 10 "Walk Generator").
+
+Timeline: rest -> weight shift (double support) -> single support -> double support -> ...
+-> capture step -> closing step -> weight shift -> rest. Every phase is a ``PlanarMotion``
+(closed form, ``lipm``), so a 200 Hz sample is an evaluation, never an integration, and the
+CoM position and velocity are continuous by construction (each phase starts from the end
+state of the previous one).
+
+When does a foothold get fixed? At the touch-down of foot n the CoM is known until the start of
+the single support on foot n + 1: the double support runs at constant velocity (eq. 18) and the
+single support on foot n is zero-input (eq. 16), neither depends on foot n + 1. So foot n + 1 is
+chosen then (eq. 17 in its frame, section 3.3) with the newest command; the swing foot leaves
+for it at the end of that double support. A command therefore changes the next foothold that
+is not yet fixed, at most one step period after it arrives.
+
+Stop (walk = false at a touch-down): the next foothold is the capture step, then the other
+foot closes alongside, then the final weight shift brings the CoM to rest (``start_stop``): at
+most three footholds land after the request (the one already fixed, capture, closing).
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import dataclass
+
+import numpy as np
+
+from lipm_walk_gen.foot_placement import StepTiming, foothold, periodic_end_states
+from lipm_walk_gen.lipm import PlanarMotion
+from lipm_walk_gen.params import WalkParams
+from lipm_walk_gen.pattern import (
+    LEFT,
+    RIGHT,
+    SUPPORT_DOUBLE,
+    SUPPORT_LEFT,
+    SUPPORT_RIGHT,
+    FootPose,
+    Footstep,
+    PatternSample,
+    StepCommand,
+    other_side,
+    side_sign,
+)
+from lipm_walk_gen.plane import ConstraintPlane
+from lipm_walk_gen.rotation import yaw_quaternion
+from lipm_walk_gen.start_stop import capture_foothold, rest_motion, start_motion
+from lipm_walk_gen.step_geometry import (
+    clamp,
+    commanded_step,
+    first_swing_side,
+    is_finite,
+    keep_clear,
+)
+from lipm_walk_gen.swing import Pose2, SwingTrajectory
+
+HISTORY = 64
+"""How many placed footholds ``footsteps()`` keeps."""
+
+_SUPPORT_OF = {LEFT: SUPPORT_LEFT, RIGHT: SUPPORT_RIGHT}
+
+
+@dataclass(frozen=True, slots=True)
+class _Step:
+    """A fixed foothold, in the planar form the planner works with."""
+
+    index: int
+    side: int
+    pose: Pose2
+    touchdown: float
+    closing: bool = False
+    """The closing step of a stop: the final weight shift follows its touch-down."""
+
+
+@dataclass(frozen=True, slots=True)
+class _Phase:
+    motion: PlanarMotion
+    support: int
+    swing: SwingTrajectory | None = None
+    swing_side: int = LEFT
+
+
+class WalkGenerator:
+    """Realtime 3D-LIPM walking pattern (see the module docstring for the timeline)."""
+
+    def __init__(self, params: WalkParams) -> None:
+        """At rest at t = 0: feet side by side at step_width, CoM midway at the origin."""
+        self.params = params
+        self.timing = StepTiming(
+            params.single_support_time, params.double_support_time, params.time_constant
+        )
+        self.plane = ConstraintPlane(params.plane_slope_x, params.plane_slope_y, params.com_height)
+        self.rejected_commands = 0
+        self.clamped_commands = 0
+        self._command = StepCommand(walk=False)
+        self._desired: tuple[StepCommand, dict[int, np.ndarray]] | None = None
+        half = 0.5 * params.step_width
+        self._feet: dict[int, Pose2] = {LEFT: (0.0, half, 0.0), RIGHT: (0.0, -half, 0.0)}
+        self._foot_poses = {side: self._foot_pose(pose) for side, pose in self._feet.items()}
+        self._placed: deque[_Step] = deque(maxlen=HISTORY)
+        self._landed = 0
+        self._planned: list[_Step] = []
+        self._next_footstep: Footstep | None = None
+        self._queue: deque[_Phase] = deque()
+        self._yaw_knots: deque[tuple[float, float]] = deque([(0.0, 0.0)])
+        self._t = 0.0
+        self._phase = self._rest_phase(0.0)
+
+    # ----------------------------------------------------------------- public API
+    @property
+    def is_at_rest(self) -> bool:
+        """Standing still in double support, CoM at rest midway between the feet."""
+        return self._phase.motion.duration == math.inf
+
+    @property
+    def is_walking(self) -> bool:
+        """True from the start of the first weight shift until the CoM is back at rest."""
+        return not self.is_at_rest
+
+    @property
+    def command(self) -> StepCommand:
+        """The command in force (clamped)."""
+        return self._command
+
+    def set_command(self, command: StepCommand) -> bool:
+        """Take a new command for the footholds not yet fixed; False (and counted) if not finite.
+
+        Strides and turn are clamped to max_stride_x, max_stride_y, max_turn (counted in
+        ``clamped_commands``). At rest, walk = true starts the weight shift at the time of the
+        last sample, where the pattern is still at rest, so nothing jumps.
+        """
+        if not is_finite(command):
+            self.rejected_commands += 1
+            return False
+        clamped = clamp(command, self.params)
+        if (clamped.stride_x, clamped.stride_y, clamped.turn) != (
+            command.stride_x, command.stride_y, command.turn
+        ):
+            self.clamped_commands += 1
+        self._command = clamped
+        if clamped.walk and self.is_at_rest:
+            self._start(self._t)
+        return True
+
+    def footsteps(self) -> tuple[list[Footstep], list[Footstep]]:
+        """(placed footholds oldest first, at most ``HISTORY``; planned ones, next first)."""
+        return (
+            [self._footstep(s) for s in self._placed],
+            [self._footstep(s) for s in self._planned],
+        )
+
+    def sample(self, t: float) -> PatternSample:
+        """The pattern at pattern time t (monotonic non-decreasing; ticks may be skipped)."""
+        t = max(t, self._t)
+        self._t = t
+        motion = self._phase.motion
+        while t >= motion.t0 + motion.duration:
+            self._next_phase()
+            motion = self._phase.motion
+        phase = self._phase
+        tau = t - motion.t0
+        x, vx, ax, px = motion.x.state(tau)
+        y, vy, ay, py = motion.y.state(tau)
+        plane = self.plane
+        left, right = self._foot_poses[LEFT], self._foot_poses[RIGHT]
+        if phase.swing is not None:
+            swing = self._swing_pose(phase.swing, t)
+            if phase.swing_side == LEFT:
+                left = swing
+            else:
+                right = swing
+        return PatternSample(
+            t=t,
+            step_index=self._landed,
+            support=phase.support,
+            phase=0.0 if self.is_at_rest else min(tau / motion.duration, 1.0),
+            com=np.array((x, y, plane.com_height(x, y))),
+            com_velocity=np.array((vx, vy, plane.rate(vx, vy))),
+            com_acceleration=np.array((ax, ay, plane.rate(ax, ay))),
+            zmp=np.array((px, py, plane.ground(px, py))),
+            left_foot=left,
+            right_foot=right,
+            base_orientation=np.array(yaw_quaternion(self._base_yaw(t))),
+            next_footstep=self._next_footstep or self._idle_footstep(t),
+        )
+
+    # ----------------------------------------------------------------- planning
+    def _rest_phase(self, t0: float) -> _Phase:
+        (lx, ly, _), (rx, ry, _) = self._feet[LEFT], self._feet[RIGHT]
+        mid = (0.5 * (lx + rx), 0.5 * (ly + ry))
+        motion = PlanarMotion.from_state(
+            t0, math.inf, (mid[0],), (mid[1],), mid, (0.0, 0.0), self.timing.t_c
+        )
+        return _Phase(motion, SUPPORT_DOUBLE)
+
+    def _desired_states(self) -> dict[int, np.ndarray]:
+        """End-of-single-support state of the periodic gait, per side, for the command."""
+        command = self._command
+        if self._desired is None or self._desired[0] != command:
+            left = commanded_step(command, LEFT, self.params)
+            right = commanded_step(command, RIGHT, self.params)
+            s_left, s_right = periodic_end_states(left, right, self.timing)
+            self._desired = (command, {LEFT: s_left, RIGHT: s_right})
+        return self._desired[1]
+
+    def _start(self, t0: float) -> None:
+        """Plan the weight shift and the first single support from rest (walk = true)."""
+        support_side = other_side(first_swing_side(self._command))
+        support = self._feet[support_side]
+        rest = self._phase.motion
+        mid = (rest.x.zmp[0], rest.y.zmp[0])
+        desired = self._desired_states()[support_side]
+        shift = start_motion(
+            t0, mid, support[2], support[:2], (desired[2], desired[3]), self.timing, self.params
+        )
+        self._yaw_knots = deque([(t0, support[2])])
+        self._queue.append(_Phase(shift, SUPPORT_DOUBLE))
+        com, vel = shift.end_state()
+        self._plan_single_support(t0 + shift.duration, com, vel, support_side)
+        self._phase = self._queue.popleft()
+
+    def _plan_single_support(
+        self, t0: float, com: tuple[float, float], vel: tuple[float, float], support_side: int
+    ) -> None:
+        """Queue the single support on ``support_side``; fix its target foothold if needed."""
+        timing, params = self.timing, self.params
+        support = self._feet[support_side]
+        swing_side = other_side(support_side)
+        motion = PlanarMotion.from_state(
+            t0, timing.single_support, (support[0],), (support[1],), com, vel, timing.t_c
+        )
+        if not self._planned:
+            self._fix_next(motion, support, swing_side, t0 + timing.single_support)
+        target = self._planned[0]
+        swing = SwingTrajectory(
+            t0, timing.single_support, self._feet[swing_side], target.pose, support,
+            side_sign(swing_side), params.swing_height,
+            (params.foot_length, params.foot_width, params.min_foot_separation),
+        )
+        self._queue.append(_Phase(motion, _SUPPORT_OF[support_side], swing, swing_side))
+        self._yaw_knots.append((t0 + 0.5 * timing.single_support, support[2]))
+        self._next_footstep = self._footstep(target)
+
+    def _fix_next(self, motion: PlanarMotion, support: Pose2, side: int, touchdown: float) -> None:
+        """Fix the foothold that lands at ``touchdown`` or, on a stop, capture + closing."""
+        params, timing = self.params, self.timing
+        end_com, vel = motion.end_state()
+        com = (end_com[0] + vel[0] * timing.double_support,
+               end_com[1] + vel[1] * timing.double_support)
+        index = self._landed + len(self._planned)
+        if self._command.walk:
+            yaw = support[2] + self._command.turn
+            desired = self._desired_states()[side]
+            xy = foothold(com, vel, yaw, desired, timing, params.weight_position,
+                          params.weight_velocity)
+            pose = keep_clear(support, (xy[0], xy[1], yaw), side, params)
+            self._planned.append(_Step(index, side, pose, touchdown))
+            return
+        yaw = support[2]
+        closing = other_side(side)
+        sign = side_sign(closing)
+        xy = capture_foothold(com, vel, yaw, sign, timing, params.step_width)
+        capture = keep_clear(support, (xy[0], xy[1], yaw), side, params)
+        width = params.step_width * sign
+        final = (capture[0] - math.sin(yaw) * width, capture[1] + math.cos(yaw) * width, yaw)
+        self._planned.append(_Step(index, side, capture, touchdown))
+        self._planned.append(
+            _Step(index + 1, closing, final, touchdown + params.step_period, closing=True)
+        )
+
+    def _next_phase(self) -> None:
+        """Leave the current phase; on a touch-down, land the foot and plan what follows."""
+        ending = self._phase
+        if ending.swing is not None:
+            self._land(ending)
+        if self._queue:
+            self._phase = self._queue.popleft()
+            return
+        end_t = ending.motion.t0 + ending.motion.duration
+        self._phase = self._rest_phase(end_t)
+        self._next_footstep = None
+        if self._command.walk:
+            self._start(end_t)
+
+    def _land(self, ending: _Phase) -> None:
+        """Touch-down: record the foothold, queue the double support and what follows it."""
+        step = self._planned.pop(0)
+        self._feet[step.side] = step.pose
+        self._foot_poses[step.side] = self._foot_pose(step.pose)
+        self._placed.append(step)
+        self._landed += 1
+        t0 = step.touchdown
+        com, vel = ending.motion.end_state()
+        if step.closing:
+            other = self._feet[other_side(step.side)]
+            mid = (0.5 * (step.pose[0] + other[0]), 0.5 * (step.pose[1] + other[1]))
+            motion = rest_motion(t0, com, vel, mid, step.pose[2], self.timing, self.params)
+            self._queue.append(_Phase(motion, SUPPORT_DOUBLE))
+            self._yaw_knots.append((t0 + motion.duration, step.pose[2]))
+            self._next_footstep = None
+            return
+        t_dbl = self.timing.double_support
+        ds = PlanarMotion.from_state(
+            t0, t_dbl, (com[0], vel[0]), (com[1], vel[1]), com, vel, self.timing.t_c
+        )
+        self._queue.append(_Phase(ds, SUPPORT_DOUBLE))
+        start = (com[0] + vel[0] * t_dbl, com[1] + vel[1] * t_dbl)
+        self._plan_single_support(t0 + t_dbl, start, vel, step.side)
+
+    # ----------------------------------------------------------------- outputs
+    def _base_yaw(self, t: float) -> float:
+        """Body yaw: the support foot's heading mid single support, blended in between (4.3)."""
+        knots = self._yaw_knots
+        while len(knots) > 1 and knots[1][0] <= t:
+            knots.popleft()
+        if len(knots) == 1 or t <= knots[0][0]:
+            return knots[0][1]
+        (t0, a), (t1, b) = knots[0], knots[1]
+        u = (t - t0) / (t1 - t0)
+        return a + (b - a) * u * u * u * (10.0 + u * (-15.0 + 6.0 * u))
+
+    def _foot_pose(self, pose: Pose2, lift: float = 0.0) -> FootPose:
+        x, y, yaw = pose
+        position = np.array((x, y, self.plane.ground(x, y) + lift))
+        return FootPose(position, np.array(self.plane.sole_quaternion(yaw)))
+
+    def _swing_pose(self, swing: SwingTrajectory, t: float) -> FootPose:
+        x, y, yaw, lift = swing.pose(t)
+        return self._foot_pose((x, y, yaw), lift)
+
+    def _footstep(self, step: _Step) -> Footstep:
+        return Footstep(step.index, step.side, self._foot_pose(step.pose), step.touchdown)
+
+    def _idle_footstep(self, t: float) -> Footstep:
+        """At rest (or settling) no step is planned: the left foot where it stands, now."""
+        return Footstep(self._landed, LEFT, self._foot_poses[LEFT], t)

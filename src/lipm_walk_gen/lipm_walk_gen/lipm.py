@@ -1,0 +1,135 @@
+"""3D Linear Inverted Pendulum Mode (paper section 2, eq. 9-16) in closed form.
+
+Under the 3D-LIPM each horizontal axis obeys x'' = (x - p) / T_c^2 with T_c = sqrt(z_c / g)
+(eq. 9-10, the ankle input written as a ZMP p), and the plane's slope never enters (eq. 12).
+With the ZMP held at the ankle (zero input, eq. 13-14) one support phase is the linear map of
+eq. 16; because the field is central (eq. 15), the same holds along any rotated pair of axes,
+which is what lets the walking frame turn (section 3.3).
+
+For the phases where the ZMP must move (weight shift at start and stop, constant-velocity
+double support) the ZMP is a polynomial p(t) and the motion stays closed form:
+
+    x(t) = sum_k p^(2k)(t) T_c^(2k) + alpha cosh(t / T_c) + beta sinh(t / T_c),
+
+because the polynomial sum is a particular solution (its second derivative times T_c^2 is
+itself minus p) and cosh/sinh span the homogeneous ones. alpha, beta follow from the initial
+state. Everything here works on plain floats so that one 200 Hz sample costs microseconds.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+
+Poly = tuple[float, ...]
+"""Polynomial coefficients, ascending powers of the phase-local time."""
+
+
+def time_constant(com_height: float, gravity: float) -> float:
+    """T_c = sqrt(z_c / g) (eq. 16)."""
+    return math.sqrt(com_height / gravity)
+
+
+def support_transition(duration: float, t_c: float) -> np.ndarray:
+    """Eq. 16: the matrix taking (x_i, v_i) to (x_f, v_f) over a zero-input support phase.
+
+    x is measured from the ZMP (the ankle). With C = cosh(T / T_c), S = sinh(T / T_c):
+    [[C, T_c S], [S / T_c, C]].
+    """
+    c, s = math.cosh(duration / t_c), math.sinh(duration / t_c)
+    return np.array([[c, t_c * s], [s / t_c, c]])
+
+
+def derivative(poly: Poly) -> Poly:
+    """Coefficients of dp/dt."""
+    return tuple(k * poly[k] for k in range(1, len(poly))) or (0.0,)
+
+
+def horner(poly: Poly, t: float) -> float:
+    """p(t)."""
+    value = 0.0
+    for coefficient in reversed(poly):
+        value = value * t + coefficient
+    return value
+
+
+def _add(a: Poly, b: Poly, scale: float) -> Poly:
+    n = max(len(a), len(b))
+    return tuple(
+        (a[k] if k < len(a) else 0.0) + scale * (b[k] if k < len(b) else 0.0) for k in range(n)
+    )
+
+
+def particular_solution(zmp: Poly, t_c: float) -> Poly:
+    """P = sum_k T_c^(2k) p^(2k): the CoM motion that a polynomial ZMP drives by itself."""
+    total, term, scale = zmp, zmp, 1.0
+    while len(term) > 2:
+        term = derivative(derivative(term))
+        scale *= t_c * t_c
+        total = _add(total, term, scale)
+    return total
+
+
+class AxisMotion:
+    """One horizontal axis driven by a polynomial ZMP from an initial CoM state (closed form)."""
+
+    __slots__ = ("_alpha", "_beta", "_ddp", "_dp", "_omega", "_p", "zmp")
+
+    def __init__(self, zmp: Sequence[float], x0: float, v0: float, t_c: float) -> None:
+        self.zmp: Poly = tuple(float(c) for c in zmp)
+        self._omega = 1.0 / t_c
+        self._p = particular_solution(self.zmp, t_c)
+        self._dp = derivative(self._p)
+        self._ddp = derivative(self._dp)
+        self._alpha = x0 - self._p[0]
+        self._beta = (v0 - self._dp[0]) * t_c
+
+    def state(self, t: float) -> tuple[float, float, float, float]:
+        """(position, velocity, acceleration, zmp) at phase-local time t."""
+        w = self._omega
+        if self._alpha == 0.0 and self._beta == 0.0:
+            hom = hom_rate = 0.0
+        else:
+            ch, sh = math.cosh(w * t), math.sinh(w * t)
+            hom = self._alpha * ch + self._beta * sh
+            hom_rate = w * (self._alpha * sh + self._beta * ch)
+        zmp = horner(self.zmp, t)
+        x = horner(self._p, t) + hom
+        a = horner(self._ddp, t) + w * w * hom
+        return x, horner(self._dp, t) + hom_rate, a, zmp
+
+
+class PlanarMotion:
+    """Both horizontal axes of one phase: t0 (pattern clock), duration, x and y motions."""
+
+    __slots__ = ("duration", "t0", "x", "y")
+
+    def __init__(self, t0: float, duration: float, x: AxisMotion, y: AxisMotion) -> None:
+        self.t0, self.duration, self.x, self.y = t0, duration, x, y
+
+    @classmethod
+    def from_state(
+        cls,
+        t0: float,
+        duration: float,
+        zmp_x: Sequence[float],
+        zmp_y: Sequence[float],
+        com: Sequence[float],
+        velocity: Sequence[float],
+        t_c: float,
+    ) -> PlanarMotion:
+        """The motion from CoM state (com, velocity) at t0 under ZMP polynomials in t - t0."""
+        return cls(
+            t0,
+            duration,
+            AxisMotion(zmp_x, com[0], velocity[0], t_c),
+            AxisMotion(zmp_y, com[1], velocity[1], t_c),
+        )
+
+    def end_state(self) -> tuple[tuple[float, float], tuple[float, float]]:
+        """((x, y), (vx, vy)) at the end of the phase."""
+        x = self.x.state(self.duration)
+        y = self.y.state(self.duration)
+        return (x[0], y[0]), (x[1], y[1])

@@ -1,0 +1,186 @@
+"""Starting from rest and coming back to rest (issue item 5), in closed form.
+
+Start: a weight shift in double support. Seen in the rest frame (origin midway between the
+parallel feet), each axis gets the cubic ZMP
+
+    p(u) = Delta (3 u^2 - 2 u^3) + c u^2 (1 - u),   u = t / T_0,
+
+that leaves the midpoint at rest (p(0) = 0, p'(0) = 0) and arrives at the first support ankle
+Delta (p(1) = Delta). The CoM follows the closed form of ``lipm`` from rest, so its end state is
+affine in c, and so is the velocity at the end of the first single support (eq. 16). c is
+chosen to hit the periodic gait's end velocity there (the periodic initial state itself is out
+of reach with the ZMP inside the feet; eq. 17 absorbs the rest over the next steps), then
+clamped so the ZMP stays a margin inside the hull of the two soles. The lateral ZMP first
+moves toward the swing foot, which pushes the CoM over the support foot: the anticipatory
+weight shift of human gait, derived rather than faked with a velocity jump.
+
+Stop: the capture point xi = x + T_c v obeys xi' = (xi - p) / T_c. The last free foothold
+(``capture_foothold``) is placed so that xi arrives exactly at the final midpoint at the end of
+its single support; from full speed this is a longer last step. The other foot then closes
+alongside at step_width, and the CoM is brought to rest at the midpoint m along the quintic
+x - m = c0 tau^4 + c1 tau^5 (tau = T - t): x and its first three derivatives vanish at T (at
+rest, ZMP at m and still), c0, c1 match the CoM state at t = 0. Its ZMP is p = x - T_c^2 x''
+(the LIPM read backwards); fed to the closed form, the polynomial solution of that ZMP is x
+itself (the sum telescopes), so the cosh/sinh part is zero and x(T) = m, v(T) = 0 exactly.
+The shortest duration keeping the ZMP inside the
+margin is taken from a few multiples of ``weight_shift_time``.
+"""
+
+from __future__ import annotations
+
+import math
+from math import comb
+
+import numpy as np
+
+from lipm_walk_gen.foot_placement import StepTiming
+from lipm_walk_gen.lipm import AxisMotion, PlanarMotion, Poly, derivative, horner
+from lipm_walk_gen.params import WalkParams
+
+_GRID = np.linspace(0.0, 1.0, 65)
+REST_DURATION_FACTORS = (1.0, 1.5, 2.0, 3.0)
+"""Durations tried for the final weight shift, in units of weight_shift_time."""
+
+
+def zmp_margin(params: WalkParams) -> float:
+    """How far inside the soles' hull the start/stop ZMP stays [m]: a tenth of the sole."""
+    return 0.1 * min(params.foot_length, params.foot_width)
+
+
+def _bounds(params: WalkParams) -> tuple[tuple[float, float], tuple[float, float]]:
+    """Half-extents (x, y) of the hull of two parallel soles side by side, less the margin."""
+    m = zmp_margin(params)
+    hx = 0.5 * params.foot_length - m
+    hy = 0.5 * (params.step_width + params.foot_width) - m
+    return (-hx, hx), (-hy, hy)
+
+
+def _to_world(
+    px: Poly, py: Poly, origin: tuple[float, float], yaw: float
+) -> tuple[Poly, Poly]:
+    c, s = math.cos(yaw), math.sin(yaw)
+    wx = [c * a - s * b for a, b in zip(px, py, strict=True)]
+    wy = [s * a + c * b for a, b in zip(px, py, strict=True)]
+    wx[0] += origin[0]
+    wy[0] += origin[1]
+    return tuple(wx), tuple(wy)
+
+
+def _shift_axis(
+    delta: float, target_velocity: float, timing: StepTiming, duration: float,
+    bounds: tuple[float, float],
+) -> Poly:
+    t0 = duration
+
+    def cubic(c: float) -> Poly:
+        return (0.0, 0.0, (3.0 * delta + c) / t0**2, -(2.0 * delta + c) / t0**3)
+
+    def end_velocity(c: float) -> float:
+        x, v, _, _ = AxisMotion(cubic(c), 0.0, 0.0, timing.t_c).state(t0)
+        return (timing.s / timing.t_c) * (x - delta) + timing.c * v
+
+    base = end_velocity(0.0)
+    c = (target_velocity - base) / (end_velocity(1.0) - base)
+    g = 3.0 * _GRID**2 - 2.0 * _GRID**3
+    h = _GRID**2 * (1.0 - _GRID)
+    inner = h > 1e-9
+    low = np.max((bounds[0] - delta * g[inner]) / h[inner])
+    high = np.min((bounds[1] - delta * g[inner]) / h[inner])
+    return cubic(float(min(max(c, low), high)))
+
+
+def start_motion(
+    t0: float,
+    midpoint: tuple[float, float],
+    yaw: float,
+    support_ankle: tuple[float, float],
+    target_velocity: tuple[float, float],
+    timing: StepTiming,
+    params: WalkParams,
+) -> PlanarMotion:
+    """The weight shift from rest at ``midpoint`` onto ``support_ankle`` (both feet at ``yaw``).
+
+    ``target_velocity``: wanted CoM velocity at the end of the first single support, in the
+    feet's frame.
+    """
+    c, s = math.cos(yaw), math.sin(yaw)
+    rx, ry = support_ankle[0] - midpoint[0], support_ankle[1] - midpoint[1]
+    bx, by = _bounds(params)
+    duration = params.weight_shift_time
+    px = _shift_axis(c * rx + s * ry, target_velocity[0], timing, duration, bx)
+    py = _shift_axis(-s * rx + c * ry, target_velocity[1], timing, duration, by)
+    wx, wy = _to_world(px, py, midpoint, yaw)
+    return PlanarMotion.from_state(t0, duration, wx, wy, midpoint, (0.0, 0.0), timing.t_c)
+
+
+def capture_foothold(
+    com: tuple[float, float],
+    velocity: tuple[float, float],
+    yaw: float,
+    closing_sign: float,
+    timing: StepTiming,
+    width: float,
+) -> tuple[float, float]:
+    """The last free foothold: xi reaches the final midpoint at the end of its single support.
+
+    Over a zero-input support at F, xi - F grows by e^(T_s / T_c); the final midpoint is
+    F + R(yaw)(0, closing_sign w / 2). Solving e^(T_s/T_c) (xi_0 - F) = R(yaw)(0, +-w/2) gives
+    F = xi_0 - e^(-T_s/T_c) R(yaw)(0, +-w/2).
+    """
+    shrink = math.exp(-timing.single_support / timing.t_c) * 0.5 * width * closing_sign
+    xi_x = com[0] + timing.t_c * velocity[0]
+    xi_y = com[1] + timing.t_c * velocity[1]
+    return xi_x + math.sin(yaw) * shrink, xi_y - math.cos(yaw) * shrink
+
+
+def _binomial_power(total: float, power: int) -> Poly:
+    """Coefficients of (T - t)^power in t."""
+    return tuple(comb(power, k) * total ** (power - k) * (-1.0) ** k for k in range(power + 1))
+
+
+def _rest_axis(x0: float, v0: float, duration: float, t_c: float) -> Poly:
+    """ZMP p = x - T_c^2 x'' of the CoM path x = c0 tau^4 + c1 tau^5 from (x0, v0) to rest at 0."""
+    t = duration
+    c0, c1 = np.linalg.solve(
+        np.array([[t**4, t**5], [-4.0 * t**3, -5.0 * t**4]]), np.array([x0, v0])
+    )
+    quartic, quintic = _binomial_power(t, 4), _binomial_power(t, 5)
+    com = tuple(float(c0 * a + c1 * b) for a, b in zip((*quartic, 0.0), quintic, strict=True))
+    acc = derivative(derivative(com))
+    return tuple(c - t_c * t_c * (acc[k] if k < len(acc) else 0.0) for k, c in enumerate(com))
+
+
+def _excess(poly: Poly, duration: float, bounds: tuple[float, float]) -> float:
+    values = np.array([horner(poly, u * duration) for u in _GRID])
+    return float(max(np.max(values - bounds[1]), np.max(bounds[0] - values)))
+
+
+def rest_motion(
+    t0: float,
+    com: tuple[float, float],
+    velocity: tuple[float, float],
+    midpoint: tuple[float, float],
+    yaw: float,
+    timing: StepTiming,
+    params: WalkParams,
+) -> PlanarMotion:
+    """The final weight shift: from (com, velocity) to rest at ``midpoint`` (feet at ``yaw``)."""
+    c, s = math.cos(yaw), math.sin(yaw)
+    rx, ry = com[0] - midpoint[0], com[1] - midpoint[1]
+    x0, y0 = c * rx + s * ry, -s * rx + c * ry
+    vx, vy = c * velocity[0] + s * velocity[1], -s * velocity[0] + c * velocity[1]
+    bx, by = _bounds(params)
+    best: tuple[float, float, Poly, Poly] | None = None
+    for factor in REST_DURATION_FACTORS:
+        duration = factor * params.weight_shift_time
+        px = _rest_axis(x0, vx, duration, timing.t_c)
+        py = _rest_axis(y0, vy, duration, timing.t_c)
+        excess = max(_excess(px, duration, bx), _excess(py, duration, by))
+        if best is None or excess < best[0]:
+            best = (excess, duration, px, py)
+        if excess <= 0.0:
+            break
+    assert best is not None
+    _, duration, px, py = best
+    wx, wy = _to_world(px, py, midpoint, yaw)
+    return PlanarMotion.from_state(t0, duration, wx, wy, com, velocity, timing.t_c)
