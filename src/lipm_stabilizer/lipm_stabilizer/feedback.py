@@ -10,8 +10,9 @@ the LIPM tracking error. From p = x - x_ddot / omega^2, the real CoM error follo
 measured ZMP error and the commanded offset acceleration u = dx_ddot:
 e_x = e_p + u / omega^2, and the law u = -k1 e_x - k2 dx_dot - k0 dx places the poles of the
 tracking error at s^2 + k2 s + k1 (k1 = w^2, k2 = 2 zeta w) with a leak k0 = leak k1 that
-brings dx back to zero. Without a measurement e_x is estimated by dx alone (no disturbance),
-so the offset returns to zero along the same stable dynamics.
+brings dx back to zero. The estimate's own loop gain k1 / omega^2 (active when the measured ZMP
+does not respond to u) is kept below 0.8. Without a measurement e_x is estimated by dx alone
+(no disturbance), so the offset returns to zero along the same stable dynamics.
 """
 
 from __future__ import annotations
@@ -106,14 +107,17 @@ class ZmpFeedback:
                 return self.offset
             com_error = self.offset
         else:
-            com_error = zmp_error + self.acceleration / omega2
+            # the estimate feeds u back on itself with gain k1 / omega^2 when the measured ZMP
+            # does not follow u (servo lag, saturation): keep that loop gain below 0.8
+            share = min(1.0, 0.8 * omega2 / self._k1) if self._k1 > 0.0 else 1.0
+            com_error = zmp_error + share * self.acceleration / omega2
         u = -self._k1 * com_error - self._k2 * self.velocity - self._k0 * self.offset
         velocity = self.velocity + u * dt
         offset = self.offset + velocity * dt
         beyond = np.abs(offset) > self._limit
-        if beyond.any():  # saturate without winding up
+        if beyond.any():  # saturate: stop there, without winding up
             offset = np.clip(offset, -self._limit, self._limit)
             velocity = np.where(beyond, 0.0, velocity)
-            u = np.where(beyond, (velocity - self.velocity) / dt, u)
+            u = np.where(beyond, 0.0, u)
         self.acceleration, self.velocity, self.offset = u, velocity, offset
         return self.offset

@@ -80,10 +80,11 @@ SPECS: tuple[ParamSpec, ...] = (
     ),
     ParamSpec(
         "zmp_feedback_frequency",
-        4.0,
-        "ZMP feedback: closed-loop natural frequency of the CoM tracking error (0 = off) [rad/s]",
+        2.5,
+        "ZMP feedback: closed-loop natural frequency of the CoM tracking error (0 = off; keep "
+        "its square below g / z_c) [rad/s]",
         low=0.0,
-        high=30.0,
+        high=3.0,
     ),
     ParamSpec(
         "zmp_feedback_damping", 1.0, "ZMP feedback: closed-loop damping ratio", low=0.1, high=5.0

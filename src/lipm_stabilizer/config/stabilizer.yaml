@@ -1,0 +1,30 @@
+# Parameters of the stabilizer node (lipm_stabilizer); ranges and meanings: params.py / README.
+stabilizer:
+  ros__parameters:
+    robot: "talos"  # robot model from example-robot-data (ignored if urdf_path is set)
+    urdf_path: ""  # URDF file of another biped (overrides robot)
+    srdf_path: ""  # SRDF file holding reference_posture (with urdf_path)
+    reference_posture: "half_sitting"  # SRDF group state for the joints the IK does not move ('' = URDF zero)
+    left_foot_frame: "left_sole_link"  # left sole frame (on the ground plane)
+    right_foot_frame: "right_sole_link"  # right sole frame (on the ground plane)
+    imu_frame: "imu_link"  # model frame whose orientation the IMU reports
+    rate: 200.0  # tick rate of the walk targets [Hz] (nominal dt = 1/rate)
+    sensor_timeout: 0.05  # IMU / wrench data older than this (vs the target stamp) is ignored [s]
+    inclination_gain: 0.3  # body inclination control: sole rotation per rad of base tilt (0 = off)
+    inclination_rate_gain: 0.0  # body inclination control: sole rotation per rad/s of base tilt rate [s]
+    inclination_time_constant: 0.05  # first-order lag of the sole correction; it leaks to zero with it [s]
+    inclination_limit: 0.1  # bound on the sole correction angle [rad]
+    zmp_feedback_frequency: 2.5  # ZMP feedback: closed-loop natural frequency of the CoM tracking error (0 = off; keep its square below g / z_c) [rad/s]
+    zmp_feedback_damping: 1.0  # ZMP feedback: closed-loop damping ratio
+    zmp_feedback_leak: 0.1  # ZMP feedback: pull of the torso offset back to zero, relative to the error gain; a constant ZMP error is reduced to leak / (1 + leak) of itself
+    zmp_feedback_limit: 0.04  # bound on the horizontal torso (CoM) offset [m]
+    min_contact_force: 50.0  # vertical force below which a foot (or both) gives no measured ZMP [N]
+    ik_max_iterations: 3  # Newton steps per tick (warm-started)
+    ik_initial_iterations: 50  # Newton steps on the first tick, from the reference posture
+    ik_tolerance: 1.0e-07  # IK convergence: largest task error [m, rad] (tight: the published velocities and feed-forward accelerations are finite differences of the solutions)
+    ik_unreachable_threshold: 0.001  # a residual above this flags the target unreachable [m, rad]
+    ik_damping: 1.0e-06  # Levenberg-Marquardt damping floor
+    ik_com_weight: 1.0  # CoM task weight (soles: 1)
+    ik_base_orientation_weight: 0.1  # base orientation task weight (soles: 1)
+    base_linear_velocity_limit: 2.0  # bound on the floating base's speed between ticks, per axis [m/s]
+    base_angular_velocity_limit: 4.0  # bound on the floating base's angular speed between ticks, per axis [rad/s]

@@ -1,0 +1,358 @@
+"""Core tests of issue 4: IK consistency, limits, feed-forward torques, feedback loops."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from functools import cache
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+import pytest
+from stabilizer_walks import DT, GRAVITY, Step, SyntheticWalk, paper_like_steps
+
+from lipm_stabilizer.feedforward import left_share
+from lipm_stabilizer.params import SPECS, StabilizerParams
+from lipm_stabilizer.stabilizer import Output, Stabilizer, Target
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+def make(**values: object) -> Stabilizer:
+    return Stabilizer(StabilizerParams.from_values(values))
+
+
+def full_q(out: Output) -> np.ndarray:
+    return np.concatenate([out.base_position, out.base_orientation, out.q])
+
+
+@cache
+def walk_run() -> tuple[list[Target], list[Output], Stabilizer]:
+    targets = SyntheticWalk(paper_like_steps()).targets()
+    stab = make()
+    return targets, [stab.update(t) for t in targets], stab
+
+
+def _pose_errors(model: pin.Model, data: pin.Data, fid: int, pos, quat) -> tuple[float, float]:
+    oMf = data.oMf[fid]
+    x, y, z, w = quat
+    rot = pin.Quaternion(w, x, y, z).toRotationMatrix()
+    return (
+        float(np.linalg.norm(oMf.translation - pos)),
+        float(np.linalg.norm(pin.log3(oMf.rotation.T @ rot))),
+    )
+
+
+# ---- model ----------------------------------------------------------------------------------
+def test_talos_model_half_sitting_on_the_ground() -> None:
+    r = make().robot
+    assert r.mass == pytest.approx(90.27, abs=0.01)
+    data = r.full.createData()
+    pin.framesForwardKinematics(r.full, data, r.q_ref_full)
+    left, right = (data.oMf[f].translation for f in (r.left_frame_full, r.right_frame_full))
+    assert left[2] == pytest.approx(0.0, abs=1e-6) and right[2] == pytest.approx(0.0, abs=1e-6)
+    assert np.linalg.norm(left - right) == pytest.approx(0.17, abs=1e-3)
+    assert pin.centerOfMass(r.full, data, r.q_ref_full)[2] == pytest.approx(0.877, abs=1e-3)
+    assert len(r.joint_names) == r.full.nv - 6 == 32
+
+
+def test_other_robot_from_explicit_paths(tmp_path: Path) -> None:
+    """Any biped URDF works from urdf_path/srdf_path and the foot frame names."""
+    base = make().robot
+    from lipm_stabilizer.robot_model import resolve_robot_files
+
+    urdf, srdf = resolve_robot_files("talos", "", "")
+    stab = make(
+        urdf_path=str(urdf),
+        srdf_path=str(srdf),
+        left_foot_frame="leg_left_6_link",
+        right_foot_frame="leg_right_6_link",
+    )
+    assert stab.robot.joint_names == base.joint_names
+    with pytest.raises(ValueError, match="six"):
+        make(urdf_path=str(urdf), srdf_path=str(srdf), left_foot_frame="arm_left_7_link")
+
+
+@pytest.mark.parametrize(
+    ("values", "reason"),
+    [
+        ({"srdf_path": "/x.srdf"}, "only used with urdf_path"),
+        ({"urdf_path": "/x.urdf"}, "needs srdf_path"),
+        ({"left_foot_frame": "right_sole_link"}, "must differ"),
+        ({"sensor_timeout": 0.001}, "at least one tick"),
+        ({"ik_tolerance": 0.002}, "below ik_unreachable_threshold"),
+        ({"inclination_gain": -1.0}, ">= 0.0"),
+        ({"bogus": 1}, "unknown parameter"),
+    ],
+)
+def test_invalid_parameters_are_refused(values: dict, reason: str) -> None:
+    with pytest.raises(ValueError, match=reason):
+        StabilizerParams.from_values(values)
+
+
+def test_params_file_matches_specs() -> None:
+    yaml = pytest.importorskip("yaml")
+    path = REPO / "src/lipm_stabilizer/config/stabilizer.yaml"
+    values = yaml.safe_load(path.read_text())["stabilizer"]["ros__parameters"]
+    assert values == {s.name: s.default for s in SPECS}
+    StabilizerParams.from_values(values)
+
+
+# ---- inverse kinematics over a walk ---------------------------------------------------------
+def test_fk_of_published_posture_reproduces_targets() -> None:
+    targets, outputs, stab = walk_run()
+    m = stab.robot.full
+    data = m.createData()
+    worst = np.zeros(3)
+    for t, out in zip(targets, outputs, strict=True):
+        q = full_q(out)
+        pin.framesForwardKinematics(m, data, q)
+        for fid, (pos, quat) in (
+            (stab.robot.left_frame_full, t.left_foot),
+            (stab.robot.right_frame_full, t.right_foot),
+        ):
+            dp, dr = _pose_errors(m, data, fid, pos, quat)
+            worst[:2] = np.maximum(worst[:2], (dp, dr))
+        worst[2] = max(worst[2], np.linalg.norm(pin.centerOfMass(m, data, q) - t.com))
+        assert not out.diagnostics["unreachable"]
+    assert worst[0] < 1e-3 and worst[1] < 0.01 and worst[2] < 1e-3, worst
+    assert out.joint_names == [m.names[j] for j in range(2, m.njoints)]
+
+
+def test_velocities_agree_with_finite_differences_and_limits_hold() -> None:
+    targets, outputs, stab = walk_run()
+    m = stab.robot.full
+    data = m.createData()
+    lo, hi = m.lowerPositionLimit[7:], m.upperPositionLimit[7:]
+    vmax = m.velocityLimit[6:]
+    for k in range(1, len(outputs)):
+        prev, out = outputs[k - 1], outputs[k]
+        fd = pin.difference(m, full_q(prev), full_q(out)) / DT
+        assert np.allclose(out.v, fd[6:], atol=1e-9)
+        assert np.all(np.abs(out.v) <= vmax + 1e-9)
+        assert np.all(out.q >= lo) and np.all(out.q <= hi)
+        if k % 10 == 0:  # whole-body CoM velocity follows the plan's
+            pin.centerOfMass(m, data, full_q(out), fd)
+            assert np.linalg.norm(data.vcom[0] - targets[k].com_velocity) < 0.02
+
+
+def test_unreachable_stride_is_finite_bounded_and_flagged() -> None:
+    walk = SyntheticWalk([Step(0.6, 0.0)] * 3)
+    stab = make()
+    m = stab.robot.full
+    vmax = m.velocityLimit[6:]
+    flagged = 0
+    prev = None
+    for t in walk.targets():
+        out = stab.update(t)
+        for arr in (out.q, out.v, out.tau, out.base_position, out.base_orientation):
+            assert np.all(np.isfinite(arr))
+        assert np.all(out.q >= m.lowerPositionLimit[7:]) and np.all(
+            out.q <= m.upperPositionLimit[7:]
+        )
+        if prev is not None:
+            assert np.all(np.abs(out.q - prev.q) <= vmax * DT + 1e-9)
+        flagged += out.diagnostics["unreachable"]
+        prev = out
+    assert flagged > 0
+    assert stab.unreachable_ticks == flagged
+
+
+def test_target_jump_is_rate_limited() -> None:
+    walk = SyntheticWalk([])
+    stab = make()
+    t0 = walk.target(0.0)
+    first = stab.update(t0)
+    far = replace(t0, stamp=DT, com=t0.com + np.array([0.0, 0.0, -0.2]))
+    out = stab.update(far)
+    assert np.all(np.abs(out.q - first.q) <= stab.robot.full.velocityLimit[6:] * DT + 1e-12)
+    assert out.diagnostics["velocity_limited"]
+
+
+def test_bad_targets_are_refused() -> None:
+    t = SyntheticWalk([]).target(0.0)
+    with pytest.raises(ValueError, match="finite"):
+        replace(t, com=np.array([np.nan, 0.0, 0.85]))
+    with pytest.raises(ValueError, match="support"):
+        replace(t, support=5)
+    with pytest.raises(ValueError, match="unit quaternion"):
+        replace(t, base_orientation=np.zeros(4))
+
+
+# ---- feed-forward torques -------------------------------------------------------------------
+def test_static_double_support_balances_gravity() -> None:
+    stab = make()
+    r = stab.robot
+    m, data = r.full, r.full.createData()
+    t0 = SyntheticWalk([]).target(0.0)
+    out = stab.update(t0)
+    q = full_q(out)
+    pin.framesForwardKinematics(m, data, q)
+    left, right = (data.oMf[f].translation for f in (r.left_frame_full, r.right_frame_full))
+    zmp = t0.zmp
+    share = left_share(zmp, left, right)
+    weight = np.array([0.0, 0.0, r.mass * GRAVITY])
+    offset = zmp - (share * left + (1 - share) * right)
+    tau = pin.computeGeneralizedGravity(m, data, q).copy()
+    total = np.zeros(3)
+    for fid, s in ((r.left_frame_full, share), (r.right_frame_full, 1 - share)):
+        f = s * weight
+        total += f
+        J = pin.computeFrameJacobian(m, data, q, fid, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
+        tau -= J.T @ np.concatenate([f, np.cross(offset, f)])
+    assert np.allclose(total, weight, atol=1e-9)
+    assert np.allclose(out.tau, tau[6:], atol=1e-9)
+    assert out.diagnostics["effort_clipped"] == 0
+
+
+def test_walk_torques_finite_and_within_effort_limits() -> None:
+    _, outputs, _ = walk_run()
+    worst = max(o.diagnostics["worst_effort_ratio"] for o in outputs)
+    assert all(np.all(np.isfinite(o.tau)) for o in outputs)
+    print(f"worst feed-forward torque / URDF effort limit over the walk: {worst:.3f}")
+    assert worst <= 1.0
+
+
+# ---- feedback -------------------------------------------------------------------------------
+def stand_with_zmp_disturbance(stab: Stabilizer, disturbance: np.ndarray, seconds: float):
+    """Closed loop with the cart-table: the plant's CoM is the stabilizer's output CoM, its ZMP
+    p = c - c_ddot / omega^2 + disturbance, fed back as the two sole wrenches."""
+    r = stab.robot
+    m, data = r.full, r.full.createData()
+    walk = SyntheticWalk([])
+    coms, errors = [], []
+    for k in range(round(seconds / DT)):
+        t = walk.target(k * DT)
+        out = stab.update(t)
+        q = full_q(out)
+        coms.append(pin.centerOfMass(m, data, q).copy())
+        acc = (coms[-1] - 2 * coms[-2] + coms[-3]) / DT**2 if k >= 2 else np.zeros(3)
+        p = coms[-1] - acc * (t.com[2] - t.zmp[2]) / GRAVITY + disturbance
+        p[2] = 0.0
+        errors.append((p - t.zmp)[:2])
+        pin.framesForwardKinematics(m, data, q)
+        soles = {"left": data.oMf[r.left_frame_full], "right": data.oMf[r.right_frame_full]}
+        share = left_share(p, soles["left"].translation, soles["right"].translation)
+        offset = p - (share * soles["left"].translation + (1 - share) * soles["right"].translation)
+        for side, s in (("left", share), ("right", 1 - share)):
+            f = np.array([0.0, 0.0, s * r.mass * GRAVITY])
+            rot = soles[side].rotation
+            assert stab.set_wrench(
+                side, t.stamp, f"{side}_sole_link", rot.T @ f, rot.T @ np.cross(offset, f)
+            )
+    return np.array(errors)
+
+
+@pytest.mark.parametrize(
+    "gains",
+    [
+        {},
+        {"zmp_feedback_frequency": 1.5},
+        {"zmp_feedback_frequency": 3.0},
+        {"zmp_feedback_damping": 0.7},
+        {"zmp_feedback_leak": 0.0},
+    ],
+)
+def test_zmp_feedback_halves_a_constant_zmp_error_and_is_stable(gains: dict) -> None:
+    d = np.array([0.02, -0.01, 0.0])
+    off = stand_with_zmp_disturbance(make(zmp_feedback_frequency=0.0), d, 3.0)
+    on = stand_with_zmp_disturbance(make(**gains), d, 3.0)
+    steady_off = np.abs(off[-100:]).mean(axis=0)
+    steady_on = np.abs(on[-100:]).mean(axis=0)
+    assert np.all(steady_on <= 0.5 * steady_off), (steady_on, steady_off)
+    n = len(on)
+    swing_mid = np.ptp(on[n // 2 : n // 2 + 100], axis=0)
+    swing_end = np.ptp(on[-100:], axis=0)
+    assert np.all(swing_end <= swing_mid + 1e-6)  # no growing oscillation
+
+
+def _imu_quat(stab: Stabilizer, base_rotation: np.ndarray) -> np.ndarray:
+    """Orientation the IMU would report for the base at ``base_rotation``."""
+    return pin.Quaternion(base_rotation @ stab._imu_to_base.T).coeffs()
+
+
+def test_imu_tilt_produces_an_opposing_correction() -> None:
+    walk = SyntheticWalk([])
+    plain, tilted = make(), make()
+    r = plain.robot
+    lean = pin.exp3(np.array([0.0, 0.05, 0.0]))  # leaning forward (about +y)
+    for k in range(60):
+        t = walk.target(k * DT)
+        assert tilted.set_imu(t.stamp, _imu_quat(tilted, lean), np.zeros(3))
+        ref, out = plain.update(t), tilted.update(t)
+    m, data = r.full, r.full.createData()
+    rel = []
+    for o in (ref, out):
+        pin.framesForwardKinematics(m, data, full_q(o))
+        rel.append(data.oMf[r.left_frame_full].rotation.T @ data.oMi[1].rotation)
+    correction = pin.log3(rel[0].T @ rel[1])  # body relative to the sole, vs no feedback
+    theta = out.diagnostics["inclination_correction"]
+    assert theta[1] > 0.01 and correction[1] < -0.01  # the legs lean the body back
+    assert abs(theta[1]) <= plain.params.inclination_limit
+
+
+def test_no_sensors_is_pure_ik_and_stale_sensors_fade_out() -> None:
+    targets, outputs, _ = walk_run()
+    zero_gain = make(inclination_gain=0.0, zmp_feedback_frequency=0.0)
+    short = targets[:400]
+    for t, ref in zip(short, outputs, strict=False):
+        out = zero_gain.update(t)
+        assert np.max(np.abs(out.q - ref.q)) <= 1e-12
+        assert np.max(np.abs(out.tau - ref.tau)) <= 1e-9
+    # IMU and wrenches for 0.5 s, then 2.5 s of silence: the corrections relax back smoothly
+    stab = make()
+    lean = pin.exp3(np.array([0.03, 0.03, 0.0]))
+    offsets = []
+    for k, t in enumerate(targets[:600]):
+        if k < 100:
+            stab.set_imu(t.stamp, _imu_quat(stab, lean), np.zeros(3))
+            f = np.array([0.0, 0.0, 400.0])
+            stab.set_wrench("left", t.stamp, "left_sole_link", f, np.array([0.0, -20.0, 0.0]))
+            stab.set_wrench("right", t.stamp, "right_sole_link", f, np.array([0.0, -20.0, 0.0]))
+        d = stab.update(t).diagnostics
+        offsets.append(np.concatenate([d["inclination_correction"], d["com_offset"]]))
+    offsets = np.array(offsets)
+    assert np.abs(offsets[99]).max() > 1e-3
+    assert np.abs(offsets[-1]).max() < 0.1 * np.abs(offsets).max()
+    assert np.abs(np.diff(offsets, axis=0)).max() < 0.01  # no jumps
+
+
+@pytest.mark.parametrize(
+    ("call", "expected"),
+    [
+        (lambda s: s.set_wrench("left", 0.0, "left_sole_link", [np.nan, 0, 0], [0, 0, 0]), False),
+        (lambda s: s.set_wrench("left", 0.0, "right_sole_link", [0, 0, 500], [0, 0, 0]), False),
+        (lambda s: s.set_wrench("left", 0.0, "no_such_frame", [0, 0, 500], [0, 0, 0]), False),
+        (lambda s: s.set_wrench("middle", 0.0, "left_sole_link", [0, 0, 500], [0, 0, 0]), False),
+        (lambda s: s.set_wrench("left", 0.0, "leg_left_6_link", [0, 0, 500], [0, 0, 0]), True),
+        (lambda s: s.set_imu(0.0, [0, 0, 0, 2.0], [0, 0, 0]), False),
+        (lambda s: s.set_imu(0.0, [0, 0, 0, 1.0], [np.inf, 0, 0]), False),
+        (lambda s: s.set_imu(0.0, [0, 0, 0, 1.0], [0, 0]), False),
+    ],
+)
+def test_bad_sensor_data_is_rejected_and_counted(call, expected: bool) -> None:
+    stab = make()
+    assert call(stab) is expected
+    out = stab.update(SyntheticWalk([]).target(0.0))
+    rejected = out.diagnostics["rejected_imu"] + out.diagnostics["rejected_wrench"]
+    assert rejected == (0 if expected else 1)
+    assert np.all(np.isfinite(out.q)) and np.all(np.isfinite(out.tau))
+
+
+def test_measured_zmp_from_foot_wrenches() -> None:
+    """A known CoP under each foot gives the force-weighted ZMP, in single and double support."""
+    stab = make()
+    t = SyntheticWalk([]).target(0.0)
+    first = stab.update(t)
+    f = np.array([0.0, 0.0, 450.0])
+    # CoP 2 cm ahead of the left sole origin, 1 cm behind the right one: torque = r x f
+    stab.set_wrench("left", DT, "left_sole_link", f, np.cross([0.02, 0.0, 0.0], f))
+    stab.set_wrench("right", DT, "right_sole_link", f, np.cross([-0.01, 0.0, 0.0], f))
+    out = stab.update(replace(t, stamp=DT))
+    r = stab.robot
+    data = r.full.createData()
+    pin.framesForwardKinematics(r.full, data, full_q(first))  # the ZMP uses the last output FK
+    soles = [data.oMf[fid].translation for fid in (r.left_frame_full, r.right_frame_full)]
+    expected = 0.5 * (soles[0] + soles[1]) + np.array([0.005, 0.0, 0.0])
+    assert out.measured_zmp is not None
+    assert np.allclose(out.measured_zmp[:2], expected[:2], atol=2e-4)
