@@ -27,6 +27,7 @@ setup(
         "console_scripts": [
             "teleop = lipm_teleop.teleop_node:main",
             "virtual_gamepad = lipm_teleop.virtual_gamepad_node:main",
+            "gamepad_bridge = lipm_teleop.gamepad_bridge_node:main",
         ]
     },
 )
