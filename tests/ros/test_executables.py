@@ -16,6 +16,7 @@ EXECUTABLES = [
     ("lipm_walk_gen", "walk_generator", "walk_generator", "single_support_time:=-1.0"),
     ("lipm_teleop", "teleop", "teleop", "joy_timeout:=-1.0"),
     ("lipm_teleop", "virtual_gamepad", "virtual_gamepad", "rate:=-5.0"),
+    ("lipm_teleop", "gamepad_bridge", "gamepad_bridge", "deadzone:=2.0"),
     ("lipm_stabilizer", "stabilizer", "stabilizer", "sensor_timeout:=-1.0"),
 ]
 IDS = [e[1] for e in EXECUTABLES]
