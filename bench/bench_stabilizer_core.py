@@ -2,7 +2,7 @@
 
 IK = the whole-body IK solve alone; tick = the whole ``Stabilizer.update`` (feedback, IK,
 finite differences, inverse dynamics). Walk: the paper's experiment from the walk generator
-core when it is importable, else the synthetic paper-like walk of the stabilizer tests.
+core (19 steps of 0.8 s: forward, turning right, backward).
 Run: ``python bench/bench_stabilizer_core.py`` from the repository root.
 """
 
@@ -14,17 +14,17 @@ from pathlib import Path
 import numpy as np
 
 REPO = Path(__file__).resolve().parents[1]
-for _path in ("src/lipm_common", "src/lipm_stabilizer", "tests/stabilizer"):
+for _path in ("src/lipm_common", "src/lipm_walk_gen", "src/lipm_stabilizer", "tests/stabilizer"):
     sys.path.insert(0, str(REPO / _path))
 
-from stabilizer_walks import SyntheticWalk, paper_like_steps  # noqa: E402
+from stabilizer_walks import paper_experiment_targets  # noqa: E402
 
 from lipm_stabilizer.params import StabilizerParams  # noqa: E402
 from lipm_stabilizer.stabilizer import Stabilizer  # noqa: E402
 
 
 def main() -> None:
-    targets = SyntheticWalk(paper_like_steps()).targets()
+    targets = paper_experiment_targets()
     stab = Stabilizer(StabilizerParams.from_values({}))
     stab.update(targets[0])  # first tick converges from the reference posture: not timed
     ik, tick, iters, worst = [], [], [], 0.0
@@ -35,7 +35,7 @@ def main() -> None:
         iters.append(d["ik_iterations"])
         worst = max(worst, d["worst_effort_ratio"])
     ik_us, tick_us = np.array(ik) * 1e6, np.array(tick) * 1e6
-    print(f"stabilizer core over a synthetic paper-like walk: {len(ik)} ticks of 5 ms")
+    print(f"stabilizer core over the paper's experiment walk: {len(ik)} ticks of 5 ms")
     for name, t in (("IK solve", ik_us), ("whole tick", tick_us)):
         print(
             f"  {name:10s} median {np.median(t):6.1f} us  p99 {np.percentile(t, 99):6.1f} us  "

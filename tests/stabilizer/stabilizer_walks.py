@@ -170,3 +170,37 @@ class SyntheticWalk:
 
     def targets(self) -> list[Target]:
         return [self.target(k * DT) for k in range(round(self.duration / DT) + 1)]
+
+
+def paper_experiment_targets() -> list[Target]:
+    """The paper's experiment (section 4.3, 19 steps) from the walk generator core."""
+    from lipm_walk_gen.generator import WalkGenerator
+    from lipm_walk_gen.params import WalkParams
+    from lipm_walk_gen.scenarios import (
+        PAPER_STEPS,
+        STOP_STEPS,
+        paper_experiment_commands,
+        run,
+        walk_duration,
+    )
+
+    params = WalkParams.from_values({})
+    samples = run(
+        WalkGenerator(params),
+        paper_experiment_commands(params),
+        walk_duration(params, len(PAPER_STEPS) + STOP_STEPS),
+    )
+    return [
+        Target(
+            stamp=s.t,
+            support=s.support,
+            com=s.com,
+            com_velocity=s.com_velocity,
+            com_acceleration=s.com_acceleration,
+            zmp=s.zmp,
+            left_foot=(s.left_foot.position, s.left_foot.quaternion),
+            right_foot=(s.right_foot.position, s.right_foot.quaternion),
+            base_orientation=s.base_orientation,
+        )
+        for s in samples
+    ]

@@ -9,7 +9,14 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 import pytest
-from stabilizer_walks import DT, GRAVITY, Step, SyntheticWalk, paper_like_steps
+from stabilizer_walks import (
+    DT,
+    GRAVITY,
+    Step,
+    SyntheticWalk,
+    paper_experiment_targets,
+    paper_like_steps,
+)
 
 from lipm_stabilizer.feedforward import left_share
 from lipm_stabilizer.params import SPECS, StabilizerParams
@@ -26,9 +33,17 @@ def full_q(out: Output) -> np.ndarray:
     return np.concatenate([out.base_position, out.base_orientation, out.q])
 
 
+WALKS = {
+    "synthetic": lambda: SyntheticWalk(paper_like_steps()).targets(),
+    "paper": paper_experiment_targets,
+}
+
+
 @cache
-def walk_run() -> tuple[list[Target], list[Output], Stabilizer]:
-    targets = SyntheticWalk(paper_like_steps()).targets()
+def walk_run(walk: str = "synthetic") -> tuple[list[Target], list[Output], Stabilizer]:
+    """A walk through a stabilizer without sensors: the synthetic paper-like walk, or the
+    paper's experiment from the walk generator core."""
+    targets = WALKS[walk]()
     stab = make()
     return targets, [stab.update(t) for t in targets], stab
 
@@ -99,8 +114,17 @@ def test_params_file_matches_specs() -> None:
 
 
 # ---- inverse kinematics over a walk ---------------------------------------------------------
-def test_fk_of_published_posture_reproduces_targets() -> None:
-    targets, outputs, stab = walk_run()
+PAPER_XFAIL = pytest.mark.xfail(
+    strict=True,
+    reason="walk generator core: base_orientation jumps ~0.04 rad at touch-down (t = 3.9 s); "
+    "the IK rate-limits the jump (flagged unreachable) and its finite-difference accelerations "
+    "give torques far above the limits",
+)
+
+
+@pytest.mark.parametrize("walk", ["synthetic", pytest.param("paper", marks=PAPER_XFAIL)])
+def test_fk_of_published_posture_reproduces_targets(walk: str) -> None:
+    targets, outputs, stab = walk_run(walk)
     m = stab.robot.full
     data = m.createData()
     worst = np.zeros(3)
@@ -205,8 +229,9 @@ def test_static_double_support_balances_gravity() -> None:
     assert out.diagnostics["effort_clipped"] == 0
 
 
-def test_walk_torques_finite_and_within_effort_limits() -> None:
-    _, outputs, _ = walk_run()
+@pytest.mark.parametrize("walk", ["synthetic", pytest.param("paper", marks=PAPER_XFAIL)])
+def test_walk_torques_finite_and_within_effort_limits(walk: str) -> None:
+    _, outputs, _ = walk_run(walk)
     worst = max(o.diagnostics["worst_effort_ratio"] for o in outputs)
     assert all(np.all(np.isfinite(o.tau)) for o in outputs)
     print(f"worst feed-forward torque / URDF effort limit over the walk: {worst:.3f}")
