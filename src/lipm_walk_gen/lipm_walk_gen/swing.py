@@ -7,9 +7,10 @@ With tau = (t - t0) / T_s in [0, 1]:
 - height above the ground under the foot is h 64 tau^3 (1 - tau)^3: apex h at mid-swing, zero
   at both ends with zero vertical velocity, never negative;
 - if the straight path would bring the sole closer than the allowed separation to the support
-  sole (turning, crossing back to side-by-side), a lateral detour b 16 tau^2 (1 - tau)^2 along
-  the support foot's outward axis is added, b the smallest amplitude that restores the
-  separation at every checked instant (plus a small margin for the instants in between).
+  sole (turning, crossing back to side-by-side), a lateral detour b 64 tau^3 (1 - tau)^3 along
+  the support foot's outward axis is added (flat at both ends like the height, so lift-off and
+  touch-down stay at rest), b the smallest amplitude that restores the
+  separation at every checked instant (plus a small margin mid-swing for the instants between).
 """
 
 from __future__ import annotations
@@ -25,7 +26,10 @@ Pose2 = tuple[float, float, float]
 """(x, y, yaw) on the ground, seen from above."""
 
 DETOUR_MARGIN = 0.002
-"""Extra separation [m] the detour aims at, for instants between its check points."""
+"""Extra separation [m] the detour aims at mid-swing, for instants between its check points.
+
+It fades in like the detour itself: the end poses are exact (``step_geometry``), so asking for
+more there would demand an unbounded detour amplitude."""
 
 _CHECKS = np.linspace(0.0, 1.0, 41)
 
@@ -34,7 +38,8 @@ def _blend[T: (float, np.ndarray)](tau: T) -> T:
 
 
 def _bump[T: (float, np.ndarray)](tau: T) -> T:
-    return 16.0 * tau * tau * (1.0 - tau) * (1.0 - tau)
+    lift = tau * (1.0 - tau)
+    return 64.0 * lift * lift * lift
 
 
 class SwingTrajectory:
@@ -76,7 +81,7 @@ class SwingTrajectory:
         for _ in range(4):
             x, y, yaw = self._horizontal(_CHECKS)
             gap = rectangle_distance(np.stack([x, y], -1), yaw, sup_xy, sup_yaw, length, width)
-            deficit = separation + DETOUR_MARGIN - gap[inner]
+            deficit = separation + DETOUR_MARGIN * bump[inner] - gap[inner]
             if not np.any(deficit > 0.0):
                 return
             self._detour += float(np.max(np.maximum(deficit, 0.0) / bump[inner]))
@@ -90,5 +95,4 @@ class SwingTrajectory:
         """(x, y, yaw, height above ground) at pattern time t (clamped to the phase)."""
         tau = min(max((t - self.t0) / self.duration, 0.0), 1.0)
         x, y, yaw = self._horizontal(tau)
-        lift = tau * (1.0 - tau)
-        return x, y, yaw, self.height * 64.0 * lift * lift * lift
+        return x, y, yaw, self.height * _bump(tau)
