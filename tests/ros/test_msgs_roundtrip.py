@@ -12,9 +12,8 @@ from pathlib import Path
 import pytest
 from builtin_interfaces.msg import Time
 from geometry_msgs.msg import Point, Pose, Quaternion, Vector3
-from std_msgs.msg import Header
-
 from lipm_msgs.msg import Footstep, Footsteps, StepCommand, WalkTarget
+from std_msgs.msg import Header
 
 ECHO = Path(__file__).with_name("echo_peer.py")
 

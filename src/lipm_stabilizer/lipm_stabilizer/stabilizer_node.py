@@ -1,0 +1,179 @@
+"""ROS 2 node `stabilizer`: WalkTarget in, JointState out, one for one (paper 4.2).
+
+Only converts: the feedback laws, the inverse kinematics and the feed-forward torques are
+`lipm_stabilizer.stabilizer`. Sensor messages (imu, left/right_foot_wrench) are optional; the
+core rejects non-finite or mis-framed ones and fades its feedback out when they stop.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from geometry_msgs.msg import Point, PointStamped, Pose, PoseStamped, Quaternion, WrenchStamped
+from lipm_msgs.msg import WalkTarget
+from rclpy.node import Node
+from rclpy.qos import QoSProfile
+from rclpy.time import Time
+from sensor_msgs.msg import Imu, JointState
+from std_msgs.msg import Header
+
+from lipm_common.node_main import run
+from lipm_common.ros_params import ParameterBinding, ParameterError
+from lipm_common.tick_stats import TickStats
+from lipm_stabilizer.params import SPECS, StabilizerParams
+from lipm_stabilizer.stabilizer import Stabilizer, Target
+
+NODE_NAME = "stabilizer"
+
+
+def _xyz(v) -> np.ndarray:
+    return np.array((v.x, v.y, v.z))
+
+
+def _xyzw(q) -> np.ndarray:
+    return np.array((q.x, q.y, q.z, q.w))
+
+
+def _foot(pose: Pose) -> tuple[np.ndarray, np.ndarray]:
+    return _xyz(pose.position), _xyzw(pose.orientation)
+
+
+def _seconds(stamp) -> float:
+    return stamp.sec + stamp.nanosec * 1e-9
+
+
+def target_from_msg(msg: WalkTarget) -> Target:
+    """The core's target of one WalkTarget sample."""
+    return Target(
+        stamp=_seconds(msg.header.stamp),
+        support=msg.support,
+        com=_xyz(msg.com),
+        com_velocity=_xyz(msg.com_velocity),
+        com_acceleration=_xyz(msg.com_acceleration),
+        zmp=_xyz(msg.zmp),
+        left_foot=_foot(msg.left_foot),
+        right_foot=_foot(msg.right_foot),
+        base_orientation=_xyzw(msg.base_orientation),
+    )
+
+
+class StabilizerNode(Node):
+    def __init__(self) -> None:
+        super().__init__(NODE_NAME)
+        self._binding = ParameterBinding(self, SPECS, StabilizerParams.from_values, self._on_change)
+        try:
+            self._core = Stabilizer(self._binding.params)
+        except (OSError, ValueError) as err:
+            raise ParameterError(f"cannot load the robot: {err}") from None
+        qos = QoSProfile(depth=10)
+        self._pub_joints = self.create_publisher(JointState, "joint_states", qos)
+        self._pub_base = self.create_publisher(PoseStamped, "base_pose", qos)
+        self._pub_zmp = self.create_publisher(PointStamped, "measured_zmp", qos)
+        self._pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", qos)
+        self.create_subscription(WalkTarget, "walk_target", self._on_target, qos)
+        sensor_qos = QoSProfile(depth=5)
+        self.create_subscription(Imu, "imu", self._on_imu, sensor_qos)
+        self.create_subscription(
+            WrenchStamped, "left_foot_wrench", lambda m: self._on_wrench("left", m), sensor_qos
+        )
+        self.create_subscription(
+            WrenchStamped, "right_foot_wrench", lambda m: self._on_wrench("right", m), sensor_qos
+        )
+        self._stats = TickStats()
+        self._frame_id = "odom"
+        self._last_diagnostics: dict = {}
+        self._rejected_targets = 0
+        self.create_timer(1.0, self._publish_diagnostics)
+        robot = self._core.robot
+        self.get_logger().info(
+            f"robot {self._binding.params.robot!r}: {len(robot.joint_names)} actuated joints, "
+            f"{robot.mass:.2f} kg; feet {self._binding.params.left_foot_frame!r} / "
+            f"{self._binding.params.right_foot_frame!r}"
+        )
+
+    def _on_change(self, new: StabilizerParams, changed: set[str]) -> str | None:
+        # The IK is warm-started and the feedback integrates state: a new model or new gains
+        # mid-walk would jump the output. They are read at start-up only.
+        names = ", ".join(sorted(changed))
+        return f"{names}: stabilizer parameters apply at start-up; restart the node"
+
+    def _on_imu(self, msg: Imu) -> None:
+        if not self._core.set_imu(
+            _seconds(msg.header.stamp), _xyzw(msg.orientation), _xyz(msg.angular_velocity)
+        ):
+            self.get_logger().warn("rejected an imu message", throttle_duration_sec=5.0)
+
+    def _on_wrench(self, side: str, msg: WrenchStamped) -> None:
+        w = msg.wrench
+        if not self._core.set_wrench(
+            side, _seconds(msg.header.stamp), msg.header.frame_id, _xyz(w.force), _xyz(w.torque)
+        ):
+            self.get_logger().warn(
+                f"rejected a {side}_foot_wrench message (frame '{msg.header.frame_id}')",
+                throttle_duration_sec=5.0,
+            )
+
+    def _on_target(self, msg: WalkTarget) -> None:
+        now = self.get_clock().now()
+        try:
+            target = target_from_msg(msg)
+        except ValueError as err:
+            self._rejected_targets += 1
+            self.get_logger().warn(f"rejected a walk_target: {err}", throttle_duration_sec=5.0)
+            return
+        out = self._core.update(target)
+        self._frame_id = msg.header.frame_id
+        header = Header(stamp=msg.header.stamp, frame_id=msg.header.frame_id)
+        self._pub_joints.publish(
+            JointState(
+                header=header,
+                name=out.joint_names,
+                position=out.q.tolist(),
+                velocity=out.v.tolist(),
+                effort=out.tau.tolist(),
+            )
+        )
+        p, q = out.base_position, out.base_orientation
+        self._pub_base.publish(
+            PoseStamped(
+                header=header,
+                pose=Pose(
+                    position=Point(x=float(p[0]), y=float(p[1]), z=float(p[2])),
+                    orientation=Quaternion(
+                        x=float(q[0]), y=float(q[1]), z=float(q[2]), w=float(q[3])
+                    ),
+                ),
+            )
+        )
+        if out.measured_zmp is not None:
+            z = out.measured_zmp
+            self._pub_zmp.publish(
+                PointStamped(
+                    header=header, point=Point(x=float(z[0]), y=float(z[1]), z=float(z[2]))
+                )
+            )
+        self._last_diagnostics = out.diagnostics
+        self._stats.tick(now.nanoseconds * 1e-9, (self.get_clock().now() - now).nanoseconds * 1e-9)
+
+    def _publish_diagnostics(self) -> None:
+        values = {
+            **self._stats.summary(),
+            **self._last_diagnostics,
+            "rejected_targets": self._rejected_targets,
+        }
+        unreachable = bool(self._last_diagnostics.get("unreachable", False))
+        status = DiagnosticStatus(
+            level=DiagnosticStatus.WARN if unreachable else DiagnosticStatus.OK,
+            name=f"{self.get_name()}: whole-body IK",
+            message="target unreachable: closest feasible posture" if unreachable else "tracking",
+            hardware_id=self.get_fully_qualified_name(),
+            values=[KeyValue(key=str(k), value=str(v)) for k, v in values.items()],
+        )
+        stamp: Time = self.get_clock().now()
+        self._pub_diag.publish(
+            DiagnosticArray(header=Header(stamp=stamp.to_msg()), status=[status])
+        )
+
+
+def main() -> None:
+    raise SystemExit(run(StabilizerNode, NODE_NAME))
