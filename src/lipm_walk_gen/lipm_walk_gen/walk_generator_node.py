@@ -1,0 +1,255 @@
+"""ROS 2 node `walk_generator`: the pattern generator core on a 200 Hz pattern clock.
+
+Only converts: StepCommand / Twist in, core samples out as WalkTarget, PointStamped, Footsteps,
+MarkerArray and diagnostics. The walking itself is `lipm_walk_gen.generator`.
+
+Pattern clock: sample k describes the instant start + k / rate and carries that stamp. The
+timer normally publishes k, k + 1, ...; when it fires a whole period or more late it publishes
+the sample of the current instant instead, skips the missed ones and counts them.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+from builtin_interfaces.msg import Duration as DurationMsg
+from builtin_interfaces.msg import Time as TimeMsg
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from geometry_msgs.msg import Point, PointStamped, Pose, Quaternion, Twist, Vector3
+from lipm_msgs.msg import Footstep as FootstepMsg
+from lipm_msgs.msg import Footsteps, StepCommand, WalkTarget
+from rclpy.node import Node
+from rclpy.qos import QoSProfile
+from rclpy.time import Time
+from std_msgs.msg import ColorRGBA, Header
+from visualization_msgs.msg import Marker, MarkerArray
+
+from lipm_common.node_main import run
+from lipm_common.param_spec import Value
+from lipm_common.ros_params import ParameterBinding
+from lipm_common.tick_stats import TickStats
+from lipm_walk_gen.generator import WalkGenerator
+from lipm_walk_gen.params import SPECS, WalkParams
+from lipm_walk_gen.pattern import FootPose, Footstep, PatternSample
+from lipm_walk_gen.pattern import StepCommand as CoreCommand
+
+NODE_NAME = "walk_generator"
+# Parameters a walking generator can take at once; the others change the pattern's timing or
+# geometry and are refused while walking (applied at rest, where the pattern restarts).
+LIVE_PARAMETERS = {"max_stride_x", "max_stride_y", "max_turn", "command_timeout"}
+LEFT_COLOR = ColorRGBA(r=0.15, g=0.45, b=0.95, a=0.8)
+RIGHT_COLOR = ColorRGBA(r=0.95, g=0.35, b=0.15, a=0.8)
+
+
+def _time_msg(nanoseconds: int) -> TimeMsg:
+    return TimeMsg(sec=nanoseconds // 1_000_000_000, nanosec=nanoseconds % 1_000_000_000)
+
+
+def _point(v) -> Point:
+    return Point(x=float(v[0]), y=float(v[1]), z=float(v[2]))
+
+
+def _vector(v) -> Vector3:
+    return Vector3(x=float(v[0]), y=float(v[1]), z=float(v[2]))
+
+
+def _quaternion(q) -> Quaternion:
+    return Quaternion(x=float(q[0]), y=float(q[1]), z=float(q[2]), w=float(q[3]))
+
+
+def _pose(foot: FootPose) -> Pose:
+    return Pose(position=_point(foot.position), orientation=_quaternion(foot.quaternion))
+
+
+class WalkGeneratorNode(Node):
+    def __init__(self) -> None:
+        super().__init__(NODE_NAME)
+        self._binding = ParameterBinding(self, SPECS, WalkParams.from_values, self._on_change)
+        p = self._binding.params
+        self._gen = WalkGenerator(p)
+        qos = QoSProfile(depth=10)
+        self._pub_target = self.create_publisher(WalkTarget, "walk_target", qos)
+        self._pub_com = self.create_publisher(PointStamped, "com", qos)
+        self._pub_zmp = self.create_publisher(PointStamped, "zmp", qos)
+        self._pub_steps = self.create_publisher(Footsteps, "footsteps", qos)
+        self._pub_markers = self.create_publisher(MarkerArray, "footstep_markers", qos)
+        self._pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", qos)
+        self.create_subscription(StepCommand, "step_command", self._on_step_command, qos)
+        self.create_subscription(Twist, "cmd_vel", self._on_cmd_vel, qos)
+
+        self._stats = TickStats()
+        self._start: Time = self.get_clock().now()
+        self._k = -1  # last published sample
+        self._last_command: Time | None = None
+        self._timed_out = True
+        self._footsteps_key: tuple | None = None
+        self._timer = self.create_timer(1.0 / p.rate, self._on_tick)
+        self._diag_timer = self.create_timer(1.0, self._publish_diagnostics)
+        self.get_logger().info(
+            f"walking pattern at {p.rate:g} Hz: T_s {p.single_support_time:g} s + "
+            f"T_dbl {p.double_support_time:g} s per step, z_c {p.com_height:g} m, "
+            f"step width {p.step_width:g} m, frame '{p.frame_id}'"
+        )
+
+    # --- parameters ------------------------------------------------------------------------
+    def _on_change(self, new: WalkParams, changed: set[str]) -> str | None:
+        structural = changed - LIVE_PARAMETERS
+        if structural and not self._gen.is_at_rest:
+            return (
+                f"{', '.join(sorted(structural))} cannot change while walking: "
+                "stop the walk (walk=false) and set it again at rest"
+            )
+        if structural:
+            self._gen = self._gen.restarted_with(new, self._gen_time())
+        else:
+            self._gen.params = new  # only the command limits: they apply to the next command
+        if "rate" in changed:
+            self._timer.cancel()
+            self._start, self._k = self.get_clock().now(), -1
+            self._timer = self.create_timer(1.0 / new.rate, self._on_tick)
+        return None
+
+    def _gen_time(self) -> float:
+        return max(self._k, 0) / self._binding.params.rate
+
+    # --- commands --------------------------------------------------------------------------
+    def _command(self, walk: bool, stride_x: float, stride_y: float, turn: float) -> None:
+        accepted = self._gen.set_command(CoreCommand(walk, stride_x, stride_y, turn))
+        if not accepted:
+            self.get_logger().warn(
+                "rejected a non-finite command; the previous one stays",
+                throttle_duration_sec=2.0,
+            )
+            return
+        self._last_command = self.get_clock().now()
+        if self._timed_out and walk:
+            self.get_logger().info("command input alive")
+        self._timed_out = False
+
+    def _on_step_command(self, msg: StepCommand) -> None:
+        self._command(msg.walk, msg.stride_x, msg.stride_y, msg.turn)
+
+    def _on_cmd_vel(self, msg: Twist) -> None:
+        # Velocities become per-step displacements over one step period (T_s + T_dbl).
+        period = self._binding.params.step_period
+        moving = any(v != 0.0 for v in (msg.linear.x, msg.linear.y, msg.angular.z))
+        self._command(
+            moving, msg.linear.x * period, msg.linear.y * period, msg.angular.z * period
+        )
+
+    def _check_command_timeout(self, now: Time) -> None:
+        if self._timed_out or self._last_command is None:
+            return
+        timeout = self._binding.params.command_timeout
+        if (now - self._last_command).nanoseconds * 1e-9 > timeout:
+            self._timed_out = True
+            self._gen.set_command(CoreCommand(False, 0.0, 0.0, 0.0))
+            self.get_logger().warn(f"no command for {timeout:g} s: stopping the walk")
+
+    # --- the 200 Hz tick -------------------------------------------------------------------
+    def _on_tick(self) -> None:
+        began = time.perf_counter()
+        now = self.get_clock().now()
+        self._check_command_timeout(now)
+        rate = self._binding.params.rate
+        k_now = math.floor((now - self._start).nanoseconds * 1e-9 * rate)
+        k = self._k + 1
+        if k_now > k:  # a whole period or more late: publish the present, count the skipped
+            self._stats.missed(k_now - k)
+            k = k_now
+        self._k = k
+        t = k / rate
+        sample = self._gen.sample(t)
+        stamp = _time_msg(self._start.nanoseconds + round(k * 1e9 / rate))
+        header = Header(stamp=stamp, frame_id=self._binding.params.frame_id)
+        self._pub_target.publish(self._walk_target(header, sample))
+        self._pub_com.publish(PointStamped(header=header, point=_point(sample.com)))
+        self._pub_zmp.publish(PointStamped(header=header, point=_point(sample.zmp)))
+        self._publish_footsteps(header, sample)
+        self._stats.tick(now.nanoseconds * 1e-9, time.perf_counter() - began)
+
+    def _walk_target(self, header: Header, s: PatternSample) -> WalkTarget:
+        return WalkTarget(
+            header=header,
+            step_index=s.step_index,
+            support=s.support,
+            phase=float(s.phase),
+            com=_point(s.com),
+            com_velocity=_vector(s.com_velocity),
+            com_acceleration=_vector(s.com_acceleration),
+            zmp=_point(s.zmp),
+            left_foot=_pose(s.left_foot),
+            right_foot=_pose(s.right_foot),
+            base_orientation=_quaternion(s.base_orientation),
+            next_footstep=self._footstep(s.next_footstep),
+        )
+
+    def _footstep(self, f: Footstep) -> FootstepMsg:
+        return FootstepMsg(
+            index=f.index,
+            side=f.side,
+            pose=_pose(f.pose),
+            touchdown=_time_msg(self._start.nanoseconds + round(f.touchdown * 1e9)),
+        )
+
+    def _publish_footsteps(self, header: Header, sample: PatternSample) -> None:
+        """Footsteps and markers when the plan changes (a landing or a new foothold)."""
+        nxt = sample.next_footstep
+        key = (sample.step_index, nxt.index, tuple(nxt.pose.position))
+        if key == self._footsteps_key:
+            return
+        self._footsteps_key = key
+        placed, planned = self._gen.footsteps()
+        msg = Footsteps(
+            header=header,
+            placed=[self._footstep(f) for f in placed],
+            planned=[self._footstep(f) for f in planned],
+        )
+        self._pub_steps.publish(msg)
+        self._pub_markers.publish(self._markers(header, msg))
+
+    def _markers(self, header: Header, steps: Footsteps) -> MarkerArray:
+        p = self._binding.params
+        markers = [Marker(header=header, action=Marker.DELETEALL)]
+        for ns, group, alpha in (("placed", steps.placed, 0.35), ("planned", steps.planned, 0.9)):
+            for i, f in enumerate(group):
+                color = LEFT_COLOR if f.side == FootstepMsg.LEFT else RIGHT_COLOR
+                markers.append(
+                    Marker(
+                        header=header,
+                        ns=ns,
+                        id=i,
+                        type=Marker.CUBE,
+                        action=Marker.ADD,
+                        pose=f.pose,
+                        scale=Vector3(x=p.foot_length, y=p.foot_width, z=0.005),
+                        color=ColorRGBA(r=color.r, g=color.g, b=color.b, a=alpha),
+                        lifetime=DurationMsg(sec=0),
+                    )
+                )
+        return MarkerArray(markers=markers)
+
+    def _publish_diagnostics(self) -> None:
+        summary = self._stats.summary()
+        values: dict[str, Value] = {
+            **summary,
+            "rejected_commands": self._gen.rejected_commands,
+            "walking": self._gen.is_walking,
+            "command_timed_out": self._timed_out,
+        }
+        late = summary["deadline_misses_last_s"] > 0
+        status = DiagnosticStatus(
+            level=DiagnosticStatus.WARN if late else DiagnosticStatus.OK,
+            name=f"{self.get_name()}: pattern clock",
+            message="walking" if self._gen.is_walking else "standing",
+            hardware_id=self.get_fully_qualified_name(),
+            values=[KeyValue(key=k, value=str(v)) for k, v in values.items()],
+        )
+        self._pub_diag.publish(
+            DiagnosticArray(header=Header(stamp=self.get_clock().now().to_msg()), status=[status])
+        )
+
+
+def main() -> None:
+    raise SystemExit(run(WalkGeneratorNode, NODE_NAME))
