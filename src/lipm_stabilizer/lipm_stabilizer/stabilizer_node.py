@@ -70,7 +70,9 @@ class StabilizerNode(Node):
         self._pub_base = self.create_publisher(PoseStamped, "base_pose", qos)
         self._pub_zmp = self.create_publisher(PointStamped, "measured_zmp", qos)
         self._pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", qos)
-        self.create_subscription(WalkTarget, "walk_target", self._on_target, qos)
+        # One JointState per target: a queue deep enough to ride out a slow tick (the first one
+        # solves from the reference posture) without dropping samples.
+        self.create_subscription(WalkTarget, "walk_target", self._on_target, QoSProfile(depth=100))
         sensor_qos = QoSProfile(depth=5)
         self.create_subscription(Imu, "imu", self._on_imu, sensor_qos)
         self.create_subscription(

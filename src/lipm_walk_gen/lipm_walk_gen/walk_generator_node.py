@@ -14,9 +14,8 @@ import math
 import time
 
 from builtin_interfaces.msg import Duration as DurationMsg
-from builtin_interfaces.msg import Time as TimeMsg
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from geometry_msgs.msg import Point, PointStamped, Pose, Quaternion, Twist, Vector3
+from geometry_msgs.msg import PointStamped, Twist, Vector3
 from lipm_msgs.msg import Footstep as FootstepMsg
 from lipm_msgs.msg import Footsteps, StepCommand, WalkTarget
 from rclpy.node import Node
@@ -30,8 +29,9 @@ from lipm_common.param_spec import Value
 from lipm_common.ros_params import ParameterBinding
 from lipm_common.tick_stats import TickStats
 from lipm_walk_gen.generator import WalkGenerator
+from lipm_walk_gen.messages import footstep_msg, pattern_stamp, point, walk_target_msg
 from lipm_walk_gen.params import SPECS, WalkParams
-from lipm_walk_gen.pattern import FootPose, Footstep, PatternSample
+from lipm_walk_gen.pattern import PatternSample
 from lipm_walk_gen.pattern import StepCommand as CoreCommand
 
 NODE_NAME = "walk_generator"
@@ -40,26 +40,6 @@ NODE_NAME = "walk_generator"
 LIVE_PARAMETERS = {"max_stride_x", "max_stride_y", "max_turn", "command_timeout"}
 LEFT_COLOR = ColorRGBA(r=0.15, g=0.45, b=0.95, a=0.8)
 RIGHT_COLOR = ColorRGBA(r=0.95, g=0.35, b=0.15, a=0.8)
-
-
-def _time_msg(nanoseconds: int) -> TimeMsg:
-    return TimeMsg(sec=nanoseconds // 1_000_000_000, nanosec=nanoseconds % 1_000_000_000)
-
-
-def _point(v) -> Point:
-    return Point(x=float(v[0]), y=float(v[1]), z=float(v[2]))
-
-
-def _vector(v) -> Vector3:
-    return Vector3(x=float(v[0]), y=float(v[1]), z=float(v[2]))
-
-
-def _quaternion(q) -> Quaternion:
-    return Quaternion(x=float(q[0]), y=float(q[1]), z=float(q[2]), w=float(q[3]))
-
-
-def _pose(foot: FootPose) -> Pose:
-    return Pose(position=_point(foot.position), orientation=_quaternion(foot.quaternion))
 
 
 class WalkGeneratorNode(Node):
@@ -161,37 +141,13 @@ class WalkGeneratorNode(Node):
         self._k = k
         t = k / rate
         sample = self._gen.sample(t)
-        stamp = _time_msg(self._start.nanoseconds + round(k * 1e9 / rate))
+        stamp = pattern_stamp(self._start.nanoseconds, k / rate)
         header = Header(stamp=stamp, frame_id=self._binding.params.frame_id)
-        self._pub_target.publish(self._walk_target(header, sample))
-        self._pub_com.publish(PointStamped(header=header, point=_point(sample.com)))
-        self._pub_zmp.publish(PointStamped(header=header, point=_point(sample.zmp)))
+        self._pub_target.publish(walk_target_msg(header, sample, self._start.nanoseconds))
+        self._pub_com.publish(PointStamped(header=header, point=point(sample.com)))
+        self._pub_zmp.publish(PointStamped(header=header, point=point(sample.zmp)))
         self._publish_footsteps(header, sample)
         self._stats.tick(now.nanoseconds * 1e-9, time.perf_counter() - began)
-
-    def _walk_target(self, header: Header, s: PatternSample) -> WalkTarget:
-        return WalkTarget(
-            header=header,
-            step_index=s.step_index,
-            support=s.support,
-            phase=float(s.phase),
-            com=_point(s.com),
-            com_velocity=_vector(s.com_velocity),
-            com_acceleration=_vector(s.com_acceleration),
-            zmp=_point(s.zmp),
-            left_foot=_pose(s.left_foot),
-            right_foot=_pose(s.right_foot),
-            base_orientation=_quaternion(s.base_orientation),
-            next_footstep=self._footstep(s.next_footstep),
-        )
-
-    def _footstep(self, f: Footstep) -> FootstepMsg:
-        return FootstepMsg(
-            index=f.index,
-            side=f.side,
-            pose=_pose(f.pose),
-            touchdown=_time_msg(self._start.nanoseconds + round(f.touchdown * 1e9)),
-        )
 
     def _publish_footsteps(self, header: Header, sample: PatternSample) -> None:
         """Footsteps and markers when the plan changes (a landing or a new foothold)."""
@@ -203,8 +159,8 @@ class WalkGeneratorNode(Node):
         placed, planned = self._gen.footsteps()
         msg = Footsteps(
             header=header,
-            placed=[self._footstep(f) for f in placed],
-            planned=[self._footstep(f) for f in planned],
+            placed=[footstep_msg(f, self._start.nanoseconds) for f in placed],
+            planned=[footstep_msg(f, self._start.nanoseconds) for f in planned],
         )
         self._pub_steps.publish(msg)
         self._pub_markers.publish(self._markers(header, msg))

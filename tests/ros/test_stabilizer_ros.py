@@ -1,0 +1,97 @@
+"""stabilizer through ROS: one JointState per WalkTarget, URDF joint names, bad sensors ignored."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from diagnostic_msgs.msg import DiagnosticArray
+from geometry_msgs.msg import WrenchStamped
+from lipm_msgs.msg import WalkTarget
+from sensor_msgs.msg import JointState
+from std_msgs.msg import Header
+
+from lipm_stabilizer.robot_model import resolve_robot_files
+from lipm_walk_gen.generator import WalkGenerator
+from lipm_walk_gen.messages import pattern_stamp, walk_target_msg
+from lipm_walk_gen.params import WalkParams
+from lipm_walk_gen.pattern import StepCommand
+
+ORIGIN_NS = 1_000_000_000_000
+
+
+def _targets(count: int) -> list[WalkTarget]:
+    """A walk from rest, as the walk generator would publish it."""
+    gen = WalkGenerator(WalkParams.defaults())
+    gen.set_command(StepCommand(walk=True, stride_x=0.2))
+    out = []
+    for k in range(count):
+        t = k / 200.0
+        header = Header(stamp=pattern_stamp(ORIGIN_NS, t), frame_id="odom")
+        out.append(walk_target_msg(header, gen.sample(t), ORIGIN_NS))
+    return out
+
+
+def _actuated_joints_of_urdf() -> set[str]:
+    import xml.etree.ElementTree as ET
+
+    urdf, _ = resolve_robot_files("talos", "", "")
+    root = ET.parse(urdf).getroot()
+    moving = [j for j in root.findall("joint") if j.get("type") not in ("fixed", "floating")]
+    return {j.get("name") for j in moving}
+
+
+def _diagnostic_value(arrays: list[DiagnosticArray], key: str) -> str | None:
+    for array in reversed(arrays):
+        for status in array.status:
+            if status.name.startswith("stabilizer"):
+                for kv in status.values:
+                    if kv.key == key:
+                        return kv.value
+    return None
+
+
+def test_one_joint_state_per_walk_target_with_its_stamp(ros, nodes):
+    joints = ros.subscribe(JointState, "joint_states")
+    proc = nodes.start("lipm_stabilizer", "stabilizer")
+    pub = ros.publisher(WalkTarget, "walk_target", depth=400)
+    assert ros.wait_for_subscriber(pub, timeout=30.0), proc.output()
+    assert ros.wait_for_publisher("joint_states")
+    targets = _targets(300)
+    for msg in targets:
+        pub.publish(msg)
+        ros.spin_for(0.004)
+    ok = ros.wait_for(lambda: len(joints) >= len(targets), timeout=10.0)
+    assert ok, f"{len(joints)} of {len(targets)} joint states\n{proc.output()}"
+    ros.spin_for(0.3)
+    assert len(joints) == len(targets)
+    assert [m.header.stamp for m in joints.messages] == [m.header.stamp for m in targets]
+    names = joints.messages[0].name
+    assert len(names) == len(set(names)) == len(_actuated_joints_of_urdf())
+    assert set(names) == _actuated_joints_of_urdf()
+    q = np.array([m.position for m in joints.messages])
+    assert np.isfinite(q).all() and np.isfinite([m.effort for m in joints.messages]).all()
+    assert np.ptp(q, axis=0).max() > 0.05, "the legs never moved"
+
+
+def test_non_finite_wrench_is_ignored_and_counted(ros, nodes):
+    joints = ros.subscribe(JointState, "joint_states")
+    diagnostics = ros.subscribe(DiagnosticArray, "/diagnostics")
+    proc = nodes.start("lipm_stabilizer", "stabilizer")
+    pub = ros.publisher(WalkTarget, "walk_target", depth=400)
+    wrench_pub = ros.publisher(WrenchStamped, "left_foot_wrench")
+    assert ros.wait_for_subscriber(pub, timeout=30.0), proc.output()
+    assert ros.wait_for_subscriber(wrench_pub)
+    for k, msg in enumerate(_targets(100)):
+        if k % 10 == 0:
+            bad = WrenchStamped(header=Header(stamp=msg.header.stamp, frame_id="left_sole_link"))
+            bad.wrench.force.z = math.nan
+            wrench_pub.publish(bad)
+        pub.publish(msg)
+        ros.spin_for(0.004)
+    assert ros.wait_for(lambda: len(joints) >= 100, timeout=10.0), proc.output()
+    rejected = lambda: _diagnostic_value(diagnostics.messages, "rejected_wrench")  # noqa: E731
+    assert ros.wait_for(lambda: rejected() not in (None, "0"), timeout=5.0)
+    assert int(rejected()) == 10
+    assert np.isfinite([m.position + m.velocity + m.effort for m in joints.messages]).all()
+    assert "rejected a left_foot_wrench message" in proc.output()
