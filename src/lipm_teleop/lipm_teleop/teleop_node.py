@@ -99,8 +99,11 @@ class TeleopNode(Node):
                 if now - self._logged_at.get(notice.kind, -math.inf) < NOTICE_THROTTLE_S:
                     continue
                 self._logged_at[notice.kind] = now
-            log = self.get_logger()
-            (log.warn if notice.warning else log.info)(notice.text)
+            # One call site per severity: rclpy refuses a call site whose severity changes.
+            if notice.warning:
+                self.get_logger().warning(notice.text)
+            else:
+                self.get_logger().info(notice.text)
 
     def _publish_diagnostics(self) -> None:
         c = self._teleop.counters
