@@ -13,9 +13,11 @@ chosen then (eq. 17 in its frame, section 3.3) with the newest command; the swin
 for it at the end of that double support. A command therefore changes the next foothold that
 is not yet fixed, at most one step period after it arrives.
 
-Stop (walk = false at a touch-down): the next foothold is the capture step, then the other
-foot closes alongside, then the final weight shift brings the CoM to rest (``start_stop``): at
-most three footholds land after the request (the one already fixed, capture, closing).
+Stop (walk = false at a touch-down): the next foothold is the capture step, at the capture
+point (from full speed a longer last step), then the other foot closes alongside, then the
+final weight shift brings the CoM to rest (``start_stop``): at most three footholds land after
+the request (the one already fixed, capture, closing). Only if the separation rule moved the
+capture foothold does the ZMP move off that ankle, inside the sole, to make up for it.
 """
 
 from __future__ import annotations
@@ -44,7 +46,12 @@ from lipm_walk_gen.pattern import (
 )
 from lipm_walk_gen.plane import ConstraintPlane
 from lipm_walk_gen.rotation import yaw_quaternion
-from lipm_walk_gen.start_stop import capture_foothold, rest_motion, start_motion
+from lipm_walk_gen.start_stop import (
+    capture_foothold,
+    capture_zmp_offset,
+    rest_motion,
+    start_motion,
+)
 from lipm_walk_gen.step_geometry import (
     clamp,
     commanded_step,
@@ -70,6 +77,8 @@ class _Step:
     touchdown: float
     closing: bool = False
     """The closing step of a stop: the final weight shift follows its touch-down."""
+    zmp_offset: tuple[float, float] = (0.0, 0.0)
+    """ZMP offset from the ankle during the single support on this foot (capture step only)."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -213,21 +222,28 @@ class WalkGenerator:
         shift = start_motion(
             t0, mid, support[2], support[:2], (desired[2], desired[3]), self.timing, self.params
         )
-        self._yaw_knots = deque([(t0, support[2])])
+        mid_single = t0 + shift.duration + 0.5 * self.timing.single_support
+        self._yaw_knots = deque([(t0, support[2]), (mid_single, support[2])])
         self._queue.append(_Phase(shift, SUPPORT_DOUBLE))
         com, vel = shift.end_state()
-        self._plan_single_support(t0 + shift.duration, com, vel, support_side)
+        self._plan_single_support(t0 + shift.duration, com, vel, support_side, (0.0, 0.0))
         self._phase = self._queue.popleft()
 
     def _plan_single_support(
-        self, t0: float, com: tuple[float, float], vel: tuple[float, float], support_side: int
+        self,
+        t0: float,
+        com: tuple[float, float],
+        vel: tuple[float, float],
+        support_side: int,
+        zmp_offset: tuple[float, float],
     ) -> None:
         """Queue the single support on ``support_side``; fix its target foothold if needed."""
         timing, params = self.timing, self.params
         support = self._feet[support_side]
         swing_side = other_side(support_side)
+        zmp = (support[0] + zmp_offset[0], support[1] + zmp_offset[1])
         motion = PlanarMotion.from_state(
-            t0, timing.single_support, (support[0],), (support[1],), com, vel, timing.t_c
+            t0, timing.single_support, (zmp[0],), (zmp[1],), com, vel, timing.t_c
         )
         if not self._planned:
             self._fix_next(motion, support, swing_side, t0 + timing.single_support)
@@ -238,7 +254,6 @@ class WalkGenerator:
             (params.foot_length, params.foot_width, params.min_foot_separation),
         )
         self._queue.append(_Phase(motion, _SUPPORT_OF[support_side], swing, swing_side))
-        self._yaw_knots.append((t0 + 0.5 * timing.single_support, support[2]))
         self._next_footstep = self._footstep(target)
 
     def _fix_next(self, motion: PlanarMotion, support: Pose2, side: int, touchdown: float) -> None:
@@ -248,6 +263,7 @@ class WalkGenerator:
         com = (end_com[0] + vel[0] * timing.double_support,
                end_com[1] + vel[1] * timing.double_support)
         index = self._landed + len(self._planned)
+        mid_support = timing.double_support + 0.5 * timing.single_support
         if self._command.walk:
             yaw = support[2] + self._command.turn
             desired = self._desired_states()[side]
@@ -255,15 +271,18 @@ class WalkGenerator:
                           params.weight_velocity)
             pose = keep_clear(support, (xy[0], xy[1], yaw), side, params)
             self._planned.append(_Step(index, side, pose, touchdown))
+            self._yaw_knots.append((touchdown + mid_support, yaw))
             return
         yaw = support[2]
         closing = other_side(side)
         sign = side_sign(closing)
         xy = capture_foothold(com, vel, yaw, sign, timing, params.step_width)
         capture = keep_clear(support, (xy[0], xy[1], yaw), side, params)
+        offset = capture_zmp_offset(com, vel, capture, sign, timing, params)
         width = params.step_width * sign
         final = (capture[0] - math.sin(yaw) * width, capture[1] + math.cos(yaw) * width, yaw)
-        self._planned.append(_Step(index, side, capture, touchdown))
+        self._planned.append(_Step(index, side, capture, touchdown, zmp_offset=offset))
+        self._yaw_knots.append((touchdown + mid_support, yaw))
         self._planned.append(
             _Step(index + 1, closing, final, touchdown + params.step_period, closing=True)
         )
@@ -296,7 +315,6 @@ class WalkGenerator:
             mid = (0.5 * (step.pose[0] + other[0]), 0.5 * (step.pose[1] + other[1]))
             motion = rest_motion(t0, com, vel, mid, step.pose[2], self.timing, self.params)
             self._queue.append(_Phase(motion, SUPPORT_DOUBLE))
-            self._yaw_knots.append((t0 + motion.duration, step.pose[2]))
             self._next_footstep = None
             return
         t_dbl = self.timing.double_support
@@ -305,11 +323,15 @@ class WalkGenerator:
         )
         self._queue.append(_Phase(ds, SUPPORT_DOUBLE))
         start = (com[0] + vel[0] * t_dbl, com[1] + vel[1] * t_dbl)
-        self._plan_single_support(t0 + t_dbl, start, vel, step.side)
+        self._plan_single_support(t0 + t_dbl, start, vel, step.side, step.zmp_offset)
 
     # ----------------------------------------------------------------- outputs
     def _base_yaw(self, t: float) -> float:
-        """Body yaw: the support foot's heading mid single support, blended in between (4.3)."""
+        """Body yaw: the support foot's heading mid single support, blended in between (4.3).
+
+        A knot (mid single support, yaw) is added when a foothold is fixed, i.e. more than half
+        a step before the blend towards it begins, so the blend never starts late.
+        """
         knots = self._yaw_knots
         while len(knots) > 1 and knots[1][0] <= t:
             knots.popleft()
