@@ -13,6 +13,7 @@
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
   <!-- gamepad_bridge: SDL2 game controllers (pip: pygame-ce; the rosdep key installs pygame) -->
   <exec_depend>python3-pygame</exec_depend>
 
