@@ -14,6 +14,7 @@ from lipm_walk_gen.footprint import (
     corners,
     lateral_clearance,
     rectangle_distance,
+    separation_lower_bound,
     support_polygon,
 )
 from lipm_walk_gen.params import WalkParams
@@ -145,3 +146,19 @@ def test_plane_lifts_and_tilts() -> None:
     assert multiply(yaw_quaternion(0.2), yaw_quaternion(0.3)) == pytest.approx(
         yaw_quaternion(0.5)
     )
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.floats(-0.5, 0.5), st.floats(-0.5, 0.5), st.floats(-3.0, 3.0), st.floats(-3.0, 3.0))
+def test_separation_lower_bound_never_exceeds_the_distance(
+    x: float, y: float, yaw_a: float, yaw_b: float
+) -> None:
+    xy = np.array([x, y])
+    exact = rectangle_distance(xy, np.array(yaw_a), np.zeros(2), np.array(yaw_b), L, W)
+    bound = separation_lower_bound(xy, np.array(yaw_a), np.zeros(2), yaw_b, L, W)
+    assert bound <= exact + 1e-12
+
+
+def test_separation_lower_bound_is_exact_side_by_side() -> None:
+    bound = separation_lower_bound(np.array([0.03, 0.17]), np.array(0.0), np.zeros(2), 0.0, L, W)
+    assert bound == pytest.approx(0.17 - W)

@@ -58,7 +58,7 @@ def touchdown_states(gen: WalkGenerator, rec: WalkRecording) -> np.ndarray:
     poses = xy_yaw(steps)
     out = []
     for k in range(1, len(steps)):
-        i = int(round(steps[k].touchdown * gen.params.rate))
+        i = round(steps[k].touchdown * gen.params.rate)
         x, y, yaw = poses[k - 1]
         c, s = math.cos(yaw), math.sin(yaw)
         r = rec.com[i, :2] - (x, y)
@@ -103,7 +103,7 @@ def test_fig5_end_of_step_states_repeat() -> None:
 def test_steady_phases_follow_the_paper_model() -> None:
     """Single support: ZMP at the support ankle (zero input); double support between steps:
     constant CoM velocity (eq. 18), hence ZMP = CoM ground projection."""
-    gen, _, rec = fig5_walk()
+    _, _, rec = fig5_walk()
     steady = (rec.t > 3.0) & (rec.t < 10.0)
     single = steady & (rec.support != SUPPORT_DOUBLE)
     ankle = np.where((rec.support == LEFT)[:, None], rec.left, rec.right)
@@ -288,7 +288,7 @@ def test_body_faces_the_support_heading_mid_support() -> None:
     yaws = xy_yaw(steps)[:, 2]
     for k in range(1, len(steps) - 1):
         mid = steps[k].touchdown + TALOS.double_support_time + 0.5 * TALOS.single_support_time
-        i = int(round(mid * TALOS.rate))
+        i = round(mid * TALOS.rate)
         assert math.cos(rec.base_yaw[i] - yaws[k]) == pytest.approx(1.0, abs=1e-12)
     assert np.max(np.abs(np.diff(np.unwrap(rec.base_yaw)))) < 0.01
 

@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -53,6 +54,22 @@ class StepTiming:
     def s(self) -> float:
         """S = sinh(T_s / T_c)."""
         return math.sinh(self.single_support / self.t_c)
+
+    @cached_property
+    def double_support_map(self) -> np.ndarray:
+        """(x, y, vx, vy) -> the same after the constant-velocity double support (eq. 18)."""
+        ds = np.eye(4)
+        ds[0, 2] = ds[1, 3] = self.double_support
+        return ds
+
+    @cached_property
+    def single_support_map(self) -> np.ndarray:
+        """Eq. 16 on both axes of (x, y, vx, vy)."""
+        a2 = support_transition(self.single_support, self.t_c)
+        ss = np.zeros((4, 4))
+        ss[np.ix_([0, 2], [0, 2])] = a2
+        ss[np.ix_([1, 3], [1, 3])] = a2
+        return ss
 
 
 def foothold_offset(
@@ -107,16 +124,8 @@ def step_map(step: tuple[float, float, float], timing: StepTiming) -> tuple[np.n
     new foothold's frame (section 3.3), single support about it (eq. 16, both axes).
     """
     dx, dy, dyaw = step
-    ds = np.eye(4)
-    ds[0, 2] = ds[1, 3] = timing.double_support
-    to_new = _rotation4(-dyaw)
-    a2 = support_transition(timing.single_support, timing.t_c)
-    ss = np.zeros((4, 4))
-    ss[np.ix_([0, 2], [0, 2])] = a2
-    ss[np.ix_([1, 3], [1, 3])] = a2
-    m = ss @ to_new @ ds
-    c = ss @ to_new @ np.array([-dx, -dy, 0.0, 0.0])
-    return m, c
+    ss_rot = timing.single_support_map @ _rotation4(-dyaw)
+    return ss_rot @ timing.double_support_map, ss_rot @ np.array([-dx, -dy, 0.0, 0.0])
 
 
 def periodic_end_states(

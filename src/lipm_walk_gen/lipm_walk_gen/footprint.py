@@ -109,3 +109,33 @@ def lateral_clearance(relative_yaw: float, length: float, width: float, separati
     """
     reach = 0.5 * length * abs(math.sin(relative_yaw)) + 0.5 * width * abs(math.cos(relative_yaw))
     return 0.5 * width + separation + reach
+
+
+def separation_lower_bound(
+    xy_a: np.ndarray, yaw_a: np.ndarray, xy_b: np.ndarray, yaw_b: float, length: float,
+    width: float,
+) -> np.ndarray:
+    """A cheap lower bound of ``rectangle_distance``: the widest gap along the four edge axes.
+
+    Projected on an axis at angle alpha, a rectangle at yaw phi covers its centre's projection
+    +- (L/2)|cos(phi - alpha)| + (W/2)|sin(phi - alpha)|; any axis with a gap g between the two
+    intervals is a separating slab of width g, so the distance is at least g. On the edge axes
+    of either sole the two half-extents add up to the same two sums of |cos|, |sin| of the
+    relative yaw.
+    """
+    d = np.asarray(xy_a, dtype=float) - np.asarray(xy_b, dtype=float)
+    yaw_a = np.asarray(yaw_a, dtype=float)
+    rel = yaw_a - yaw_b
+    cd, sd = np.abs(np.cos(rel)), np.abs(np.sin(rel))
+    along = 0.5 * (length * (1.0 + cd) + width * sd)
+    across = 0.5 * (length * sd + width * (1.0 + cd))
+    ca, sa = np.cos(yaw_a), np.sin(yaw_a)
+    cb, sb = math.cos(yaw_b), math.sin(yaw_b)
+    dx, dy = d[..., 0], d[..., 1]
+    gaps = (
+        np.abs(dx * ca + dy * sa) - along,
+        np.abs(dy * ca - dx * sa) - across,
+        np.abs(dx * cb + dy * sb) - along,
+        np.abs(dy * cb - dx * sb) - across,
+    )
+    return np.maximum(np.maximum(gaps[0], gaps[1]), np.maximum(gaps[2], gaps[3]))

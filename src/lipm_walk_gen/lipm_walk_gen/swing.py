@@ -19,7 +19,7 @@ import math
 
 import numpy as np
 
-from lipm_walk_gen.footprint import rectangle_distance
+from lipm_walk_gen.footprint import rectangle_distance, separation_lower_bound
 from lipm_walk_gen.rotation import wrap_angle
 
 Pose2 = tuple[float, float, float]
@@ -78,6 +78,11 @@ class SwingTrajectory:
         sup_xy, sup_yaw = np.array(support[:2]), np.array(support[2])
         bump = _bump(_CHECKS)
         inner = bump > 1e-3
+        x, y, yaw = self._horizontal(_CHECKS)
+        bound = separation_lower_bound(np.stack([x, y], -1), yaw, sup_xy, support[2], length,
+                                       width)
+        if np.all(bound[inner] >= separation + DETOUR_MARGIN * bump[inner]):
+            return
         for _ in range(4):
             x, y, yaw = self._horizontal(_CHECKS)
             gap = rectangle_distance(np.stack([x, y], -1), yaw, sup_xy, sup_yaw, length, width)
