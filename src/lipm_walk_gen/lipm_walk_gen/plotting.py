@@ -1,0 +1,88 @@
+"""Plots of a walk from plain arrays (matplotlib only, no ROS, no generator).
+
+``plot_top_view`` is the paper's Fig. 12 (CoM path, footholds, ZMP seen from above) and
+``plot_time_series`` its Fig. 5 (x/y position and velocity against time, support phases
+shaded). Both take a ``WalkRecording`` (arrays, fillable from a rosbag of walk_target) and the
+footholds as (x, y, yaw, side) rows, so a ``plot_walk`` tool can feed them from a bag. They
+build ``Figure`` objects without pyplot, so no backend is chosen behind the caller's back.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
+from matplotlib.patches import Polygon
+
+from lipm_walk_gen.footprint import corners
+from lipm_walk_gen.pattern import LEFT, RIGHT, SUPPORT_DOUBLE, SUPPORT_LEFT, SUPPORT_RIGHT
+from lipm_walk_gen.recording import WalkRecording
+
+SIDE_COLOURS = {LEFT: "tab:blue", RIGHT: "tab:red"}
+SUPPORT_COLOURS = {SUPPORT_DOUBLE: "0.85", SUPPORT_LEFT: "#cfe0f3", SUPPORT_RIGHT: "#f6d0d0"}
+
+
+def plot_top_view(
+    rec: WalkRecording,
+    footholds: np.ndarray,
+    foot_length: float,
+    foot_width: float,
+    title: str,
+) -> Figure:
+    """CoM path, ZMP and sole rectangles seen from above (left blue, right red).
+
+    ``footholds``: (K, 4) rows (x, y, yaw, side) with side 1 = LEFT, 2 = RIGHT, including the
+    feet at the start if they should be drawn.
+    """
+    fig = Figure(figsize=(8.0, 7.0), layout="constrained")
+    ax = fig.subplots()
+    for k, (x, y, yaw, side) in enumerate(footholds):
+        sole = corners(np.array([x, y]), np.array(yaw), foot_length, foot_width)
+        colour = SIDE_COLOURS[int(side)]
+        ax.add_patch(Polygon(sole, closed=True, facecolor=colour, alpha=0.18, edgecolor=colour,
+                             lw=1.0))
+        ax.annotate(str(k), (x, y), ha="center", va="center", fontsize=7, color=colour)
+    ax.plot(rec.zmp[:, 0], rec.zmp[:, 1], color="tab:green", lw=0.9, label="ZMP (reference)")
+    ax.plot(rec.com[:, 0], rec.com[:, 1], color="black", lw=2.0, label="CoM")
+    ax.plot([], [], color=SIDE_COLOURS[LEFT], lw=6, alpha=0.3, label="left sole")
+    ax.plot([], [], color=SIDE_COLOURS[RIGHT], lw=6, alpha=0.3, label="right sole")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_title(title)
+    ax.grid(True, lw=0.3)
+    ax.legend(loc="best", fontsize=9)
+    return fig
+
+
+def _shade_supports(ax: Axes, t: np.ndarray, support: np.ndarray) -> None:
+    edges = np.flatnonzero(np.diff(support)) + 1
+    starts = np.concatenate([[0], edges])
+    ends = np.concatenate([edges, [len(t) - 1]])
+    for a, b in zip(starts, ends, strict=True):
+        ax.axvspan(t[a], t[b], color=SUPPORT_COLOURS[int(support[a])], lw=0, zorder=0)
+
+
+def plot_time_series(rec: WalkRecording, title: str) -> Figure:
+    """x and y of CoM and ZMP, and CoM velocity, against time; support phases shaded."""
+    fig = Figure(figsize=(10.0, 6.5), layout="constrained")
+    pos, vel = fig.subplots(2, 1, sharex=True)
+    for ax in (pos, vel):
+        _shade_supports(ax, rec.t, rec.support)
+        ax.grid(True, lw=0.3)
+    pos.plot(rec.t, rec.com[:, 0], color="black", lw=2.0, label="CoM x")
+    pos.plot(rec.t, rec.com[:, 1], color="black", lw=1.0, label="CoM y")
+    pos.plot(rec.t, rec.zmp[:, 0], color="tab:green", lw=1.6, ls="--", label="ZMP x")
+    pos.plot(rec.t, rec.zmp[:, 1], color="tab:green", lw=0.8, ls="--", label="ZMP y")
+    vel.plot(rec.t, rec.com_velocity[:, 0], color="black", lw=2.0, label="CoM vx")
+    vel.plot(rec.t, rec.com_velocity[:, 1], color="black", lw=1.0, label="CoM vy")
+    for code, name in ((SUPPORT_DOUBLE, "double"), (SUPPORT_LEFT, "left"),
+                       (SUPPORT_RIGHT, "right")):
+        vel.fill_between([], [], color=SUPPORT_COLOURS[code], label=f"{name} support")
+    pos.set_ylabel("position in odom [m]")
+    vel.set_ylabel("velocity [m/s]")
+    vel.set_xlabel("time [s]")
+    pos.set_title(title)
+    pos.legend(loc="upper left", fontsize=8, ncol=2)
+    vel.legend(loc="upper left", fontsize=8, ncol=5)
+    return fig
