@@ -310,3 +310,24 @@ def test_random_command_sequences_keep_every_invariant(
     gen, _, rec = walk(params, steps)
     check_walk(rec, params)
     assert gen.is_at_rest
+
+
+def test_restart_with_new_timing_keeps_the_stance() -> None:
+    gen, _, _ = walk(TALOS, [StepCommand(True, 0.2, 0.0, 0.2)] * 3)
+    moving = WalkGenerator(TALOS)
+    moving.set_command(StepCommand(True, 0.1))
+    moving.sample(1.0)
+    with pytest.raises(RuntimeError):
+        moving.restarted_with(FIG5, 1.0)
+    t = scenarios.walk_duration(TALOS, 5)
+    before = gen.sample(t)
+    new = gen.restarted_with(FIG5, t)
+    after = new.sample(t)
+    assert np.array_equal(before.com, after.com)
+    assert np.array_equal(before.left_foot.position, after.left_foot.position)
+    assert np.allclose(before.base_orientation, after.base_orientation)
+    assert new.is_at_rest and after.step_index == before.step_index
+    new.set_command(StepCommand(True, 0.2))
+    rec = WalkRecording.from_samples([new.sample(t + k / 200) for k in range(1200)])
+    check_walk(rec, FIG5)
+    assert placed(new)[-1].touchdown - placed(new)[-2].touchdown == pytest.approx(0.5)

@@ -151,6 +151,25 @@ class WalkGenerator:
             self._start(self._t)
         return True
 
+    def restarted_with(self, params: WalkParams, t: float) -> WalkGenerator:
+        """A generator with new ``params``, at rest where this one stands, its clock at t.
+
+        Only at rest (timing and geometry change between walks, never during one); the step
+        count, history and counters carry over.
+        """
+        if not self.is_at_rest:
+            raise RuntimeError("restarted_with needs the generator at rest")
+        gen = WalkGenerator(params)
+        gen.rejected_commands, gen.clamped_commands = self.rejected_commands, self.clamped_commands
+        gen._feet = dict(self._feet)
+        gen._foot_poses = {side: gen._foot_pose(pose) for side, pose in gen._feet.items()}
+        gen._placed = deque(self._placed, maxlen=HISTORY)
+        gen._landed = self._landed
+        gen._t = max(t, self._t)
+        gen._yaw_knots = deque([(gen._t, self._base_yaw(self._t))])
+        gen._phase = gen._rest_phase(gen._t)
+        return gen
+
     def footsteps(self) -> tuple[list[Footstep], list[Footstep]]:
         """(placed footholds oldest first, at most ``HISTORY``; planned ones, next first)."""
         return (
