@@ -114,15 +114,7 @@ def test_params_file_matches_specs() -> None:
 
 
 # ---- inverse kinematics over a walk ---------------------------------------------------------
-PAPER_XFAIL = pytest.mark.xfail(
-    strict=True,
-    reason="walk generator core: base_orientation jumps ~0.04 rad at touch-down (t = 3.9 s); "
-    "the IK rate-limits the jump (flagged unreachable) and its finite-difference accelerations "
-    "give torques far above the limits",
-)
-
-
-@pytest.mark.parametrize("walk", ["synthetic", pytest.param("paper", marks=PAPER_XFAIL)])
+@pytest.mark.parametrize("walk", ["synthetic", "paper"])
 def test_fk_of_published_posture_reproduces_targets(walk: str) -> None:
     targets, outputs, stab = walk_run(walk)
     m = stab.robot.full
@@ -229,7 +221,7 @@ def test_static_double_support_balances_gravity() -> None:
     assert out.diagnostics["effort_clipped"] == 0
 
 
-@pytest.mark.parametrize("walk", ["synthetic", pytest.param("paper", marks=PAPER_XFAIL)])
+@pytest.mark.parametrize("walk", ["synthetic", "paper"])
 def test_walk_torques_finite_and_within_effort_limits(walk: str) -> None:
     _, outputs, _ = walk_run(walk)
     worst = max(o.diagnostics["worst_effort_ratio"] for o in outputs)
