@@ -115,3 +115,38 @@ def test_non_finite_command_is_rejected_and_never_reaches_the_output(ros, nodes)
     _walk_for(ros, pub, 1.0, stride_x=0.1)
     assert all(_finite(m) for m in targets.messages)
     assert "rejected a non-finite command" in proc.output()
+
+
+def _set(ros, name: str, value: float):
+    from rclpy.parameter import Parameter
+    from rclpy.parameter_client import AsyncParameterClient
+
+    client = AsyncParameterClient(ros.node, "walk_generator")
+    assert client.wait_for_services(timeout_sec=10.0)
+    future = client.set_parameters([Parameter(name, value=value)])
+    assert ros.wait_for(future.done, timeout=10.0)
+    return future.result().results[0]
+
+
+def test_timing_change_is_refused_while_walking_and_taken_at_rest(ros, nodes):
+    targets, proc = _start(ros, nodes)
+    pub = ros.publisher(StepCommand, "step_command")
+    assert ros.wait_for_subscriber(pub)
+    _walk_for(ros, pub, 1.5, stride_x=0.1)
+    refused = _set(ros, "single_support_time", 0.5)
+    assert not refused.successful and "cannot change while walking" in refused.reason
+    assert _set(ros, "max_stride_x", 0.2).successful  # a command limit applies at once
+    invalid = _set(ros, "double_support_time", -1.0)
+    assert not invalid.successful and "double_support_time must be" in invalid.reason
+    pub.publish(StepCommand(walk=False))
+
+    def standing() -> bool:
+        return all(abs(m.com_velocity.x) < 1e-12 for m in targets.messages[-20:])
+
+    assert ros.wait_for(standing, timeout=10.0), proc.output()
+    x_rest = targets.messages[-1].com.x
+    assert _set(ros, "single_support_time", 0.5).successful
+    ros.spin_for(0.3)
+    # The new pattern starts where the robot stands: no jump.
+    assert abs(targets.messages[-1].com.x - x_rest) < 1e-9
+    assert all(_finite(m) for m in targets.messages)

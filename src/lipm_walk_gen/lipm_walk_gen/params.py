@@ -22,7 +22,9 @@ MIN_STEP_PERIOD = 0.5
 """Shortest allowed step, T_s + T_dbl [s] (the Fig. 5 timing, 0.4 + 0.1 s)."""
 
 SPECS: tuple[ParamSpec, ...] = (
-    ParamSpec("rate", 200.0, "Pattern sample rate [Hz] (paper 4.2: 200 Hz)", 1.0, 2000.0),
+    ParamSpec(
+        "rate", 200.0, "Pattern sample rate [Hz] (paper 4.2: 200 Hz)", 1.0, 2000.0, read_only=True
+    ),
     ParamSpec("frame_id", "odom", "Frame of all published poses (REP-105 odom)", read_only=True),
     ParamSpec("single_support_time", 0.7, "T_s: single support duration [s]", 0.2, 2.0),
     ParamSpec("double_support_time", 0.1, "T_dbl: double support duration [s]", 0.02, 1.0),

@@ -64,8 +64,8 @@ class WalkGeneratorNode(Node):
         self._last_command: Time | None = None
         self._timed_out = True
         self._footsteps_key: tuple | None = None
-        self._timer = self.create_timer(1.0 / p.rate, self._on_tick)
-        self._diag_timer = self.create_timer(1.0, self._publish_diagnostics)
+        self.create_timer(1.0 / p.rate, self._on_tick)
+        self.create_timer(1.0, self._publish_diagnostics)
         self.get_logger().info(
             f"walking pattern at {p.rate:g} Hz: T_s {p.single_support_time:g} s + "
             f"T_dbl {p.double_support_time:g} s per step, z_c {p.com_height:g} m, "
@@ -84,10 +84,6 @@ class WalkGeneratorNode(Node):
             self._gen = self._gen.restarted_with(new, self._gen_time())
         else:
             self._gen.params = new  # only the command limits: they apply to the next command
-        if "rate" in changed:
-            self._timer.cancel()
-            self._start, self._k = self.get_clock().now(), -1
-            self._timer = self.create_timer(1.0 / new.rate, self._on_tick)
         return None
 
     def _gen_time(self) -> float:
