@@ -22,6 +22,9 @@ def main() -> None:
         rclpy.spin(node)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except RuntimeError:
+        if rclpy.ok():  # not the SIGINT shutdown interrupting a take (see lipm_common.node_main)
+            raise
     finally:
         node.destroy_node()
         rclpy.try_shutdown()

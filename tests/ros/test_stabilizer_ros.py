@@ -91,7 +91,7 @@ def test_non_finite_wrench_is_ignored_and_counted(ros, nodes):
         ros.spin_for(0.004)
     assert ros.wait_for(lambda: len(joints) >= 100, timeout=10.0), proc.output()
     rejected = lambda: _diagnostic_value(diagnostics.messages, "rejected_wrench")  # noqa: E731
-    assert ros.wait_for(lambda: rejected() not in (None, "0"), timeout=5.0)
-    assert int(rejected()) == 10
+    # /diagnostics comes at 1 Hz: wait for the count to reach every bad message sent.
+    assert ros.wait_for(lambda: rejected() == "10", timeout=5.0), rejected()
     assert np.isfinite([m.position + m.velocity + m.effort for m in joints.messages]).all()
     assert "rejected a left_foot_wrench message" in proc.output()

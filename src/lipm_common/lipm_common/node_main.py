@@ -1,7 +1,8 @@
 """The one ``main`` of every executable: start rclpy, spin a node, stop cleanly.
 
 SIGINT and SIGTERM shut the context down (rclpy's own signal handlers); spinning then ends
-with ``ExternalShutdownException`` or ``KeyboardInterrupt``, which is a normal stop: exit 0, no
+with ``ExternalShutdownException`` or ``KeyboardInterrupt`` (or, when the shutdown lands while
+a message is being taken, a ``RuntimeError`` from rclpy), which is a normal stop: exit 0, no
 traceback. An invalid parameter at start-up is reported in one line and exits 2.
 """
 
@@ -33,6 +34,11 @@ def run(make_node: Callable[[], Node], name: str) -> int:
         code = 2
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except RuntimeError:
+        # A signal's shutdown can interrupt a message being taken mid-call; rclpy then raises
+        # from inside the executor. That is still a requested stop, not a failure.
+        if rclpy.ok():
+            raise
     finally:
         if node is not None:
             node.destroy_node()
