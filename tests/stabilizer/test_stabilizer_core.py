@@ -18,7 +18,7 @@ from stabilizer_walks import (
     paper_like_steps,
 )
 
-from lipm_stabilizer.feedforward import left_share
+from lipm_stabilizer.feedforward import FeedForward, left_share
 from lipm_stabilizer.params import SPECS, StabilizerParams
 from lipm_stabilizer.stabilizer import Output, Stabilizer, Target
 
@@ -228,6 +228,33 @@ def test_walk_torques_finite_and_within_effort_limits(walk: str) -> None:
     assert all(np.all(np.isfinite(o.tau)) for o in outputs)
     print(f"worst feed-forward torque / URDF effort limit over the walk: {worst:.3f}")
     assert worst <= 1.0
+
+
+def test_feedforward_satisfies_the_floating_base_dynamics_on_the_paper_walk() -> None:
+    """The LIPM wrench at the reference ZMP does not balance the whole body's motion (the
+    first guess leaves a base residual); the corrected wrenches do, in all 6 + n rows, so the
+    torques realise the planned motion (in simulation the uncorrected ones made the robot lean
+    2 deg per step and fall on the paper walk)."""
+    targets, outputs, stab = walk_run("paper")
+    r = stab.robot
+    m, data = r.full, r.full.createData()
+    ff = FeedForward(r)
+    first_guess = []
+    for k in range(2, len(outputs), 25):
+        qs = [full_q(o) for o in outputs[k - 2 : k + 1]]
+        v = pin.difference(m, qs[1], qs[2]) / DT
+        a = (v - pin.difference(m, qs[0], qs[1]) / DT) / DT
+        t = targets[k]
+        res = ff.compute(qs[2], v, a, t.support, t.zmp, t.com_acceleration)
+        assert res.effort_clipped == 0
+        generalized = np.concatenate([np.zeros(6), res.tau])
+        pin.computeJointJacobians(m, data, qs[2])
+        feet = ((r.left_frame_full, res.left_wrench), (r.right_frame_full, res.right_wrench))
+        for fid, w in feet:
+            generalized += pin.getFrameJacobian(m, data, fid, pin.LOCAL_WORLD_ALIGNED).T @ w
+        assert np.allclose(pin.rnea(m, data, qs[2], v, a), generalized, atol=1e-6)
+        first_guess.append(res.base_residual)
+    assert max(first_guess) > 10.0  # [N, N m]: what the correction removes
 
 
 # ---- feedback -------------------------------------------------------------------------------

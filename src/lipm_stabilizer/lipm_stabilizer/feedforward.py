@@ -1,12 +1,22 @@
 """Feed-forward joint torques of the planned motion: tau = RNEA(q, v, a) - sum_i J_i' w_i.
 
-The total contact force comes from the centroidal dynamics of the plan, F = m (c_ddot - g),
-acting at the reference ZMP (no moment about it). It is split between the feet by the ZMP:
-all on the support foot in single support; in double support in the ratio of the ZMP's
+First guess of the contact wrenches: the total force of the centroidal dynamics of the plan,
+F = m (c_ddot - g), acting at the reference ZMP (no moment about it), split between the feet by
+the ZMP: all on the support foot in single support; in double support in the ratio of the ZMP's
 position along the segment between the two soles, each foot's centre of pressure shifted by
 the ZMP's offset from that segment, so that the two wrenches together have no moment about the
 ZMP. Wrenches are expressed at each sole frame's origin in world axes, the dual of Pinocchio's
 LOCAL_WORLD_ALIGNED frame Jacobian.
+
+The LIPM is a point mass: the whole body's motion (swing leg, angular momentum) needs a
+somewhat different contact wrench, which shows as a residual in the six floating-base rows of
+RNEA - sum J' w (``base_residual``). No joint torque can supply that residual, so torques
+computed with the first guess make the robot accelerate away from the plan (in simulation the
+support foot's ZMP drifted 4 cm off and the robot leaned 2 deg per step). The wrenches are
+therefore corrected to cancel it exactly: in single support the support foot's wrench is the
+one the base rows determine; in double support the correction is shared by load (the
+least-norm correction weighted by each foot's share), so the torques realise the planned
+motion of every body.
 """
 
 from __future__ import annotations
@@ -32,17 +42,25 @@ def left_share(zmp: np.ndarray, left: np.ndarray, right: np.ndarray) -> float:
     return float(np.clip((zmp - right)[:2] @ axis / length2, 0.0, 1.0))
 
 
+def load_shares(
+    support: int, zmp: np.ndarray, left: np.ndarray, right: np.ndarray
+) -> tuple[float, float]:
+    """Fraction of the load on the left and on the right foot."""
+    share = {SUPPORT_LEFT: 1.0, SUPPORT_RIGHT: 0.0}.get(support)
+    if share is None:
+        share = left_share(zmp, left, right)
+    return share, 1.0 - share
+
+
 def split_contact_wrench(
     support: int, zmp: np.ndarray, force: np.ndarray, left: np.ndarray, right: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
     """Wrenches (force, moment about the sole origin; world axes) on the left and right soles
     whose sum is ``force`` acting at ``zmp``. ``left``/``right`` are the sole origins."""
-    share = {SUPPORT_LEFT: 1.0, SUPPORT_RIGHT: 0.0}.get(support)
-    if share is None:
-        share = left_share(zmp, left, right)
-    offset = zmp - (share * left + (1.0 - share) * right)  # CoP offset from the sole origin
+    shares = load_shares(support, zmp, left, right)
+    offset = zmp - (shares[0] * left + shares[1] * right)  # CoP offset from the sole origin
     wrenches = []
-    for s in (share, 1.0 - share):
+    for s in shares:
         f = s * force
         wrenches.append(np.concatenate([f, np.cross(offset, f)]))
     return wrenches[0], wrenches[1]
@@ -55,7 +73,7 @@ class FeedForwardResult:
     right_wrench: np.ndarray
     worst_effort_ratio: float  # max |tau| / effort limit before clipping
     effort_clipped: int  # joints clipped this tick
-    base_residual: float  # |free-flyer rows of RNEA - J' w|: plan vs centroidal dynamics
+    base_residual: float  # |free-flyer rows of RNEA - J' w| of the first guess: plan vs LIPM
 
 
 class FeedForward:
@@ -85,8 +103,19 @@ class FeedForward:
         origins = [pin.updateFramePlacement(m, d, f).translation for f in frames]
         wrenches = split_contact_wrench(support, zmp, force, origins[0], origins[1])
         tau = pin.rnea(m, d, q, v, a).copy()
-        for fid, w in zip(frames, wrenches, strict=True):
-            tau -= pin.getFrameJacobian(m, d, fid, _LWA).T @ w
+        jacobians = [pin.getFrameJacobian(m, d, fid, _LWA) for fid in frames]
+        for J, w in zip(jacobians, wrenches, strict=True):
+            tau -= J.T @ w
+        residual = float(np.linalg.norm(tau[:6]))
+        shares = load_shares(support, zmp, origins[0], origins[1])
+        loaded = [i for i in (0, 1) if shares[i] > 0.0]
+        # base rows: sum_i J_i,base' (share_i dw_i) = tau_base, least norm in dw
+        A = np.hstack([jacobians[i][:, :6].T * shares[i] for i in loaded])
+        correction = np.linalg.lstsq(A, tau[:6], rcond=None)[0].reshape(len(loaded), 6)
+        wrenches = list(wrenches)
+        for i, dw in zip(loaded, correction, strict=True):
+            wrenches[i] = wrenches[i] + shares[i] * dw
+            tau -= jacobians[i].T @ (shares[i] * dw)
         joints = tau[6:]
         ratio = np.abs(joints) / self._limits
         clipped = np.clip(joints, -self._limits, self._limits)
@@ -96,5 +125,5 @@ class FeedForward:
             right_wrench=wrenches[1],
             worst_effort_ratio=float(ratio.max()),
             effort_clipped=int(np.count_nonzero(ratio > 1.0)),
-            base_residual=float(np.linalg.norm(tau[:6])),
+            base_residual=residual,
         )
