@@ -1,0 +1,71 @@
+"""Bags written with BagWriter read back as the arrays that went in."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import yaml
+from rosbags.highlevel import AnyReader
+from walk_bags import ORIGIN_NS, RECEIVE_DELAY_NS, STEPS, STRIDES
+
+from lipm_walk_gen.bag_io import WALK_TOPICS, bag_writer, read_bag, walk_since
+from lipm_walk_gen.pattern import LEFT, RIGHT, SUPPORT_DOUBLE
+
+
+def test_bag_carries_types_and_definitions(walk_bag: Path):
+    meta = yaml.safe_load((walk_bag / "metadata.yaml").read_text())["rosbag2_bagfile_information"]
+    assert meta["storage_identifier"] == "mcap"
+    recorded = {t["topic_metadata"]["name"]: t["topic_metadata"]["type"]
+                for t in meta["topics_with_message_count"]}
+    assert recorded == {("/" + k).replace("//", "/"): v for k, v in WALK_TOPICS.items()}
+    with AnyReader([walk_bag]) as reader:  # no default typestore: definitions from the bag
+        defs = {c.topic: c.msgdef.data for c in reader.connections}
+    assert "MSG: lipm_msgs/Footstep" in defs["/walk_target"]
+    assert "float64 stride_x" in defs["/step_command"]
+
+
+def test_walk_reads_back(walk_bag: Path):
+    bag = read_bag(walk_bag)
+    walk = bag.walk
+    assert walk is not None and bag.walk_timing is not None
+    assert bag.origin_ns == ORIGIN_NS + RECEIVE_DELAY_NS  # t = 0: the first Joy's arrival
+    assert np.allclose(np.diff(walk.t), 0.005)
+    assert np.isclose(walk.t[0], -1e-3)
+    assert np.allclose(bag.walk_timing.receive - bag.walk_timing.stamp, 1e-3)
+    assert walk.step_index.max() == STEPS
+    assert set(np.unique(walk.support)) == {SUPPORT_DOUBLE, LEFT, RIGHT}
+    assert walk.com[-1, 0] > 0.4  # forward
+    assert bag.foot_quaternions is not None and bag.foot_quaternions.shape == (len(walk.t), 2, 4)
+
+
+def test_footholds_commands_and_joints(walk_bag: Path):
+    bag = read_bag(walk_bag)
+    assert [f.index for f in bag.footholds] == list(range(STEPS))
+    assert [f.side for f in bag.footholds[:2]] in ([LEFT, RIGHT], [RIGHT, LEFT])
+    fixed = [f.fixed_at for f in bag.footholds]
+    assert fixed == sorted(fixed)
+    assert all(f.fixed_at < f.touchdown for f in bag.footholds)
+    assert bag.commands is not None
+    assert sorted(set(bag.commands.values[:, 1])) == sorted({0.0, *STRIDES})
+    assert bag.joints is not None and "leg_left_4_joint" in bag.joints.names
+    assert bag.joints.position.shape == (len(bag.walk.t), len(bag.joints.names))
+    assert bag.base is not None and bag.base.position.shape == (len(bag.walk.t), 3)
+
+
+def test_missing_topics_are_none(tmp_path: Path, walk_bag: Path):
+    bag = read_bag(walk_bag)
+    assert bag.diagnostics == ()  # the fixture records no /diagnostics
+    only = tmp_path / "only_joy"
+    with bag_writer(only, {"joy": WALK_TOPICS["joy"]}):
+        pass
+    empty = read_bag(only)
+    assert empty.walk is None and empty.joints is None and empty.footholds == ()
+
+
+def test_walk_since_crops_samples(walk_bag: Path):
+    walk = read_bag(walk_bag).walk
+    assert walk is not None
+    later = walk_since(walk, 1.0)
+    assert later.t[0] >= 1.0 and len(later.t) == int(np.sum(walk.t >= 1.0))
+    assert later.com.shape == (len(later.t), 3)
