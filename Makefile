@@ -3,8 +3,10 @@
 SHELL := /bin/bash
 IN_ENV := source scripts/env.sh &&
 PYTEST_ARGS ?=
+# make demo SCENARIO=circle (a name in lipm_teleop's config/scenarios) or SCENARIO=path/to.yaml
+SCENARIO ?= paper_experiment
 
-.PHONY: setup build test lint bench clean
+.PHONY: setup build test lint bench demo clean
 
 setup build:
 	@bash scripts/setup.sh
@@ -17,6 +19,10 @@ lint: setup
 
 bench: setup
 	@$(IN_ENV) for b in bench/bench_*.py; do echo "== $$b"; python "$$b" || exit 1; done
+
+# The paper's gamepad walk through the whole ROS graph: bag, pictures and summary in demo_output/.
+demo: setup
+	@$(IN_ENV) walk_demo --scenario "$(SCENARIO)" --output demo_output
 
 clean:
 	rm -rf build install log demo_output

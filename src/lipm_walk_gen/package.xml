@@ -14,6 +14,11 @@
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>visualization_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
+  <exec_depend>sensor_msgs</exec_depend>
+  <exec_depend>ament_index_python</exec_depend>
+  <!-- walk_demo starts the graph; plot_walk replays joint_states on the stabilizer's model -->
+  <exec_depend>lipm_teleop</exec_depend>
+  <exec_depend>lipm_stabilizer</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>

@@ -23,5 +23,11 @@ setup(
     maintainer_email="lipm-walk@example.com",
     description="realtime 3D-LIPM walking pattern generator",
     license="Apache-2.0",
-    entry_points={"console_scripts": ["walk_generator = lipm_walk_gen.walk_generator_node:main"]},
+    entry_points={
+        "console_scripts": [
+            "walk_generator = lipm_walk_gen.walk_generator_node:main",
+            "walk_demo = lipm_walk_gen.walk_demo:main",
+            "plot_walk = lipm_walk_gen.plot_walk:main",
+        ]
+    },
 )
