@@ -1,0 +1,131 @@
+"""Read the simulated sensors the way the stabilizer expects them, and the ground truth.
+
+- IMU: orientation of the IMU frame in the world (x, y, z, w) and angular velocity and
+  specific force in that frame (sensor_msgs/Imu conventions).
+- Foot wrench: the ankle sensor measures the shin's force and torque on the foot, in the ankle
+  site's frame. The ground's wrench on the foot is minus that, minus the foot's own weight
+  (quasi-static: the foot's acceleration is ignored, as a real ankle sensor's offset
+  compensation does); it is reported about the sole frame's origin in the sole frame's axes,
+  a frame the stabilizer's model knows.
+- Ground truth: base pose, whole-body CoM, and the contact centre of pressure (the contact
+  points' normal-force-weighted mean, exactly the ZMP on a plane floor) of all feet and of each.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from .model import SimModel
+
+SIDES = ("left", "right")
+
+
+def xyzw(wxyz: np.ndarray) -> np.ndarray:
+    return np.array([wxyz[1], wxyz[2], wxyz[3], wxyz[0]])
+
+
+@dataclass(frozen=True)
+class ImuReading:
+    orientation: np.ndarray  # x, y, z, w: IMU frame in the world
+    angular_velocity: np.ndarray  # IMU frame [rad/s]
+    linear_acceleration: np.ndarray  # IMU frame, specific force (1 g up at rest) [m/s^2]
+
+
+@dataclass(frozen=True)
+class FootWrench:
+    force: np.ndarray  # ground on the foot, sole frame axes [N]
+    torque: np.ndarray  # about the sole frame origin [N m]
+
+
+@dataclass(frozen=True)
+class FootContact:
+    force: np.ndarray  # total contact force of the floor on this foot, world [N]
+    cop: np.ndarray | None  # centre of pressure on the floor, world (None without contact)
+    sole_position: np.ndarray  # sole frame origin, world
+    sole_rotation: np.ndarray  # 3 x 3, world
+
+
+@dataclass(frozen=True)
+class GroundTruth:
+    base_position: np.ndarray
+    base_orientation: np.ndarray  # x, y, z, w
+    com: np.ndarray
+    zmp: np.ndarray | None  # contact centre of pressure of both feet (None: no contact)
+    feet: dict[str, FootContact]
+
+
+def read_imu(sm: SimModel, d: mujoco.MjData) -> ImuReading:
+    s = d.sensordata
+    return ImuReading(
+        orientation=xyzw(s[sm.imu_quat_adr : sm.imu_quat_adr + 4]),
+        angular_velocity=s[sm.imu_gyro_adr : sm.imu_gyro_adr + 3].copy(),
+        linear_acceleration=s[sm.imu_accel_adr : sm.imu_accel_adr + 3].copy(),
+    )
+
+
+def read_foot_wrench(sm: SimModel, d: mujoco.MjData, side: str) -> FootWrench:
+    foot, m, s = sm.feet[side], sm.model, d.sensordata
+    site_rot = d.site_xmat[foot.site].reshape(3, 3)
+    site_pos = d.site_xpos[foot.site]
+    weight = m.body_subtreemass[foot.body] * m.opt.gravity
+    lever = d.subtree_com[foot.body] - site_pos
+    force = -site_rot @ s[foot.force_adr : foot.force_adr + 3] - weight
+    torque = -site_rot @ s[foot.torque_adr : foot.torque_adr + 3] - np.cross(lever, weight)
+    sole_rot = d.xmat[foot.sole].reshape(3, 3)
+    torque += np.cross(site_pos - d.xpos[foot.sole], force)  # about the sole origin
+    return FootWrench(force=sole_rot.T @ force, torque=sole_rot.T @ torque)
+
+
+def _contacts(sm: SimModel, d: mujoco.MjData) -> dict[str, list[tuple[np.ndarray, np.ndarray]]]:
+    """(point, force of the floor on the foot, world) of every floor contact, per foot."""
+    m = sm.model
+    owner = {g: side for side in SIDES for g in sm.feet[side].geoms}
+    out: dict[str, list[tuple[np.ndarray, np.ndarray]]] = {side: [] for side in SIDES}
+    local = np.zeros(6)
+    for i in range(d.ncon):
+        c = d.contact[i]
+        pair = (int(c.geom1), int(c.geom2))
+        if sm.floor_geom not in pair:
+            continue
+        foot_geom = pair[1] if pair[0] == sm.floor_geom else pair[0]
+        side = owner.get(foot_geom)
+        if side is None:
+            continue
+        mujoco.mj_contactForce(m, d, i, local)
+        frame = c.frame.reshape(3, 3)  # rows: normal (geom1 -> geom2), tangents
+        force = frame.T @ local[:3]  # on geom2 from geom1
+        if pair[0] != sm.floor_geom:
+            force = -force
+        out[side].append((c.pos.copy(), force))
+    return out
+
+
+def _cop(points: list[tuple[np.ndarray, np.ndarray]], normal: np.ndarray) -> np.ndarray | None:
+    weights = np.array([max(float(f @ normal), 0.0) for _, f in points])
+    if not points or weights.sum() <= 0.0:
+        return None
+    return weights @ np.array([p for p, _ in points]) / weights.sum()
+
+
+def ground_truth(sm: SimModel, d: mujoco.MjData) -> GroundTruth:
+    contacts = _contacts(sm, d)
+    feet = {}
+    for side in SIDES:
+        pts, sole = contacts[side], sm.feet[side].sole
+        feet[side] = FootContact(
+            force=sum((f for _, f in pts), np.zeros(3)),
+            cop=_cop(pts, sm.floor_normal),
+            sole_position=d.xpos[sole].copy(),
+            sole_rotation=d.xmat[sole].reshape(3, 3).copy(),
+        )
+    root = sm.root_body
+    return GroundTruth(
+        base_position=d.xpos[root].copy(),
+        base_orientation=xyzw(d.xquat[root]),
+        com=d.subtree_com[root].copy(),
+        zmp=_cop(contacts["left"] + contacts["right"], sm.floor_normal),
+        feet=feet,
+    )

@@ -1,0 +1,107 @@
+"""The joint servo (paper 4.2, "motor servo"): tau = kp (q_d - q) + kd (v_d - v) + tau_ff.
+
+Commands arrive every few milliseconds (the stabilizer's 200 Hz JointState: position, velocity,
+feed-forward effort, stamped with the instant they describe); the servo runs every simulation
+step. Between the stamps of the last two commands the targets are interpolated linearly; past
+the newest stamp the position target moves on at the newest velocity for at most
+``max_extrapolation`` and then holds (velocity target zero), so a command stream that stops
+leaves the robot holding its last posture. Before the first command the servo holds the posture
+given to ``hold``; when commands start (or resume after a gap longer than
+``max_extrapolation``) the targets blend from what was held to the commanded ones over
+``blend_time`` (smoothstep), so the first command does not jerk the robot. Torques are clipped
+to the effort limits.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+Targets = tuple[np.ndarray, np.ndarray, np.ndarray]
+
+@dataclass(frozen=True)
+class JointCommand:
+    """Targets for every actuated joint, in the simulator's joint order."""
+
+    stamp: float
+    q: np.ndarray
+    v: np.ndarray
+    tau: np.ndarray
+
+
+class JointServo:
+    """PD + feed-forward per joint with interpolated targets."""
+
+    def __init__(
+        self,
+        kp: np.ndarray,
+        kd: np.ndarray,
+        effort_limit: np.ndarray,
+        max_extrapolation: float,
+        blend_time: float,
+    ) -> None:
+        self.kp, self.kd = np.asarray(kp, float), np.asarray(kd, float)
+        self._limit = np.asarray(effort_limit, float)
+        self._max_extrapolation = max_extrapolation
+        self._blend_time = blend_time
+        zero = np.zeros_like(self._limit)
+        self._held: Targets = (zero, zero, zero)
+        self._blend_start = -np.inf
+        self._prev: JointCommand | None = None
+        self._last: JointCommand | None = None
+
+    @property
+    def last(self) -> JointCommand | None:
+        """The newest command, if any arrived."""
+        return self._last
+
+    def hold(self, q: np.ndarray) -> None:
+        """Hold posture ``q`` (no feed-forward) until commands arrive; forget any stream."""
+        self._held = (np.asarray(q, float).copy(), np.zeros_like(q), np.zeros_like(q))
+        self._prev = self._last = None
+        self._blend_start = -np.inf
+
+    def command(self, cmd: JointCommand) -> None:
+        """Take a new command (stamps must increase; an older one replaces nothing)."""
+        last = self._last
+        if last is not None and cmd.stamp <= last.stamp:
+            return
+        if last is None or cmd.stamp - last.stamp > self._max_extrapolation:
+            self._held = self.targets(cmd.stamp)
+            self._blend_start = cmd.stamp
+            last = None
+        self._prev, self._last = last, cmd
+
+    def targets(self, t: float) -> Targets:
+        """(q_d, v_d, tau_ff) at time ``t``."""
+        if self._last is None:
+            return self._held
+        stream = self._stream(t)
+        w = (t - self._blend_start) / self._blend_time if self._blend_time > 0.0 else 1.0
+        if w >= 1.0:
+            return stream
+        w = max(w, 0.0)
+        w = w * w * (3.0 - 2.0 * w)
+        return tuple(h + w * (s - h) for h, s in zip(self._held, stream, strict=True))
+
+    def _stream(self, t: float) -> Targets:
+        last, prev = self._last, self._prev
+        assert last is not None
+        if prev is not None and t < last.stamp:
+            u = float(np.clip((t - prev.stamp) / (last.stamp - prev.stamp), 0.0, 1.0))
+            return (
+                prev.q + u * (last.q - prev.q),
+                prev.v + u * (last.v - prev.v),
+                prev.tau + u * (last.tau - prev.tau),
+            )
+        ahead = max(t - last.stamp, 0.0)
+        if ahead > self._max_extrapolation:
+            return last.q + self._max_extrapolation * last.v, np.zeros_like(last.v), last.tau
+        return last.q + ahead * last.v, last.v, last.tau
+
+    def torque(self, t: float, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """Joint torques for the measured (q, v) at ``t``."""
+        q_d, v_d, tau_ff = self.targets(t)
+        tau = self.kp * (q_d - q) + self.kd * (v_d - v) + tau_ff
+        return np.clip(tau, -self._limit, self._limit)

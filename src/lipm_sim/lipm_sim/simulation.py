@@ -1,0 +1,106 @@
+"""The simulated robot: MuJoCo stepping at its timestep with the joint servo in the loop.
+
+``Simulation.step_until(t)`` runs physics steps (1 kHz by default), each one taking the servo's
+torque for the measured joint state. A push is an external force on the base applied for a
+while (impulse = force x duration). A fall is the base dropping below ``fall_height`` above the
+floor: with only the feet colliding, a fallen robot sinks through the floor instead of lying on
+it, so base height is the reliable sign.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from .model import SimModel
+from .sensors import FootWrench, GroundTruth, ImuReading, ground_truth, read_foot_wrench, read_imu
+from .servo import JointCommand, JointServo
+
+
+@dataclass(frozen=True)
+class Push:
+    start: float
+    duration: float
+    force: np.ndarray  # world [N]
+
+
+class Simulation:
+    """One robot on one floor."""
+
+    def __init__(self, sm: SimModel, servo: JointServo, fall_height: float) -> None:
+        self.sm = sm
+        self.data = mujoco.MjData(sm.model)
+        self.servo = servo
+        self.fall_height = fall_height
+        self._pushes: list[Push] = []
+        self._index = {name: i for i, name in enumerate(sm.joint_names)}
+
+    @property
+    def time(self) -> float:
+        return float(self.data.time)
+
+    def order(self, names: list[str] | tuple[str, ...]) -> np.ndarray:
+        """Simulator joint index of each name (``KeyError`` names an unknown joint)."""
+        return np.array([self._index[n] for n in names], dtype=int)
+
+    def reset(
+        self,
+        base_position: np.ndarray,
+        base_orientation_xyzw: np.ndarray,
+        joint_q: np.ndarray,
+        t: float = 0.0,
+    ) -> None:
+        """Place the robot at rest (joints in simulator order), the servo holding ``joint_q``."""
+        d, sm = self.data, self.sm
+        mujoco.mj_resetData(sm.model, d)
+        d.time = t
+        x, y, z, w = base_orientation_xyzw
+        d.qpos[0:3] = base_position
+        d.qpos[3:7] = (w, x, y, z)
+        d.qpos[sm.qpos_adr] = joint_q
+        mujoco.mj_forward(sm.model, d)
+        self.servo.hold(joint_q)
+
+    def joint_state(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Measured positions, velocities and applied torques, simulator order."""
+        d, sm = self.data, self.sm
+        return d.qpos[sm.qpos_adr].copy(), d.qvel[sm.dof_adr].copy(), d.ctrl.copy()
+
+    def command(self, cmd: JointCommand) -> None:
+        self.servo.command(cmd)
+
+    def push(self, push: Push) -> None:
+        self._pushes.append(push)
+
+    def step_until(self, t: float) -> None:
+        """Advance the physics to time ``t`` (whole timesteps)."""
+        d, sm = self.data, self.sm
+        m = sm.model
+        root = sm.root_body
+        while d.time + 0.5 * m.opt.timestep < t:
+            d.ctrl[:] = self.servo.torque(d.time, d.qpos[sm.qpos_adr], d.qvel[sm.dof_adr])
+            d.xfrc_applied[root, :3] = sum(
+                (p.force for p in self._pushes if p.start <= d.time < p.start + p.duration),
+                np.zeros(3),
+            )
+            mujoco.mj_step(m, d)
+
+    def imu(self) -> ImuReading:
+        return read_imu(self.sm, self.data)
+
+    def foot_wrench(self, side: str) -> FootWrench:
+        return read_foot_wrench(self.sm, self.data, side)
+
+    def truth(self) -> GroundTruth:
+        return ground_truth(self.sm, self.data)
+
+    def base_height(self) -> float:
+        """Height of the base above the floor plane, along its normal."""
+        sm = self.sm
+        floor = self.data.geom_xpos[sm.floor_geom]
+        return float((self.data.xpos[sm.root_body] - floor) @ sm.floor_normal)
+
+    def fallen(self) -> bool:
+        return self.base_height() < self.fall_height
