@@ -1,0 +1,103 @@
+"""The simulated experiments of issue 7, as plain functions (tests and ``sim_eval`` use them).
+
+- ``paper_walk``: the paper's experiment (section 4.3: 19 steps of 0.8 s, forward, turning
+  right, backward), from ``lipm_walk_gen.scenarios``.
+- ``straight_walk``: n steps of a fixed stride (also up a ramp: walk plane slope = floor slope).
+- A push is a constant force on the base for ``PUSH_DURATION`` at mid-walk.
+
+The stabilizer runs with ``STABILIZER_IN_SIM`` (also ``config/stabilizer_in_sim.yaml``): its
+defaults with the ZMP feedback off. Its ZMP loop as designed reads every difference between
+the measured and the LIPM reference ZMP as a CoM error, including the systematic one of the
+multi-body dynamics; in the simulator that excites a growing sway and fells the paper walk
+(``sim_eval`` prints the row). "Feedback on" is therefore body-inclination control.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import mujoco
+import numpy as np
+
+from lipm_stabilizer.params import StabilizerParams
+from lipm_walk_gen.params import WalkParams
+from lipm_walk_gen.pattern import StepCommand
+from lipm_walk_gen.scenarios import (
+    PAPER_STEPS,
+    STOP_STEPS,
+    TimedCommand,
+    paper_experiment_commands,
+    per_step_commands,
+    walk_duration,
+)
+
+from .closed_loop import WalkLog, build_loop
+from .evaluation import WalkMetrics, evaluate
+from .params import SimParams
+from .simulation import Push
+
+STABILIZER_IN_SIM: dict[str, Any] = {"zmp_feedback_frequency": 0.0}
+PUSH_DURATION = 0.1  # [s]
+
+
+@dataclass(frozen=True)
+class Walk:
+    params: WalkParams
+    schedule: tuple[TimedCommand, ...]
+    duration: float
+
+
+def paper_walk(params: WalkParams | None = None) -> Walk:
+    p = params or WalkParams.defaults()
+    return Walk(
+        p, paper_experiment_commands(p), walk_duration(p, len(PAPER_STEPS) + STOP_STEPS)
+    )
+
+
+def straight_walk(steps: int, stride: float, slope_x: float = 0.0) -> Walk:
+    p = WalkParams.defaults().replace(plane_slope_x=slope_x)
+    commands = [StepCommand(True, stride)] * steps
+    return Walk(p, per_step_commands(p, commands), walk_duration(p, steps + STOP_STEPS))
+
+
+def simulate(
+    walk: Walk,
+    feedback: bool,
+    *,
+    push_impulse: np.ndarray | None = None,
+    stabilizer: Mapping[str, Any] | None = None,
+    sim: Mapping[str, Any] | None = None,
+) -> tuple[WalkLog, WalkMetrics]:
+    """One closed-loop run and its metrics; a push (impulse [N s], world) at mid-walk."""
+    values = {**STABILIZER_IN_SIM, **(stabilizer or {})}
+    loop = build_loop(
+        walk.params,
+        StabilizerParams.from_values(values),
+        SimParams.from_values(dict(sim or {})),
+        feedback,
+    )
+    if push_impulse is not None:
+        loop.sim.push(
+            Push(0.5 * walk.duration, PUSH_DURATION, np.asarray(push_impulse) / PUSH_DURATION)
+        )
+    log = loop.run(walk.schedule, walk.duration)
+    sm = loop.sim.sm
+    rotation = np.zeros(9)
+    mujoco.mju_quat2Mat(rotation, sm.model.geom_quat[sm.floor_geom])
+    return log, evaluate(log, walk.params, rotation.reshape(3, 3), sm.mass)
+
+
+def largest_push_survived(
+    walk: Walk, feedback: bool, impulses: list[float]
+) -> tuple[float, float | None]:
+    """Lateral (+y) impulses tried in increasing order: (largest survived, smallest that
+    fells it or None)."""
+    survived = 0.0
+    for impulse in impulses:
+        _, metrics = simulate(walk, feedback, push_impulse=np.array([0.0, impulse, 0.0]))
+        if metrics.fell:
+            return survived, impulse
+        survived = impulse
+    return survived, None
