@@ -1,0 +1,223 @@
+"""ROS 2 node `simulator`: the MuJoCo robot under the node set (issue 7).
+
+Only converts: the physics, the joint servo and the sensor read-out are `lipm_sim.simulation`.
+Subscribes `joint_command` (sensor_msgs/JointState: the stabilizer's `joint_states` remapped;
+positions required, velocities and efforts optional, matched by joint name); publishes
+`/clock`, the measured `joint_states`, `imu`, `left_foot_wrench` / `right_foot_wrench` (the
+ground's wrench in the sole frames), and the ground truth `ground_truth/base_pose`,
+`ground_truth/com`, `ground_truth/zmp` (contact centre of pressure) in `frame_id`.
+
+Time: the simulation paces itself on the wall clock (steady), `real_time_factor` simulated
+seconds per second, publishing every 1 / `rate` simulated seconds; everything it publishes is
+stamped with simulated time, which `/clock` carries to nodes started with use_sim_time. A
+command is applied from the simulated instant it arrives (its stamp is not compared with the
+simulated clock, so the graph may or may not run on sim time).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from builtin_interfaces.msg import Time as TimeMsg
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from geometry_msgs.msg import (
+    Point,
+    PointStamped,
+    Pose,
+    PoseStamped,
+    Quaternion,
+    Vector3,
+    Wrench,
+    WrenchStamped,
+)
+from rclpy.clock import Clock, ClockType
+from rclpy.node import Node
+from rclpy.qos import QoSProfile
+from rosgraph_msgs.msg import Clock as ClockMsg
+from sensor_msgs.msg import Imu, JointState
+from std_msgs.msg import Header
+
+from lipm_common.node_main import run
+from lipm_common.ros_params import ParameterBinding, ParameterError
+from lipm_common.tick_stats import TickStats
+from lipm_sim.params import LIVE_PARAMETERS, SPECS, SimParams
+from lipm_sim.robot import make_simulation
+from lipm_sim.sensors import SIDES
+from lipm_sim.servo import JointCommand
+from lipm_sim.simulation import Push
+
+NODE_NAME = "simulator"
+MAX_CATCH_UP = 5  # publish periods simulated per tick at most; beyond, the simulation slows
+
+
+def _stamp(t: float) -> TimeMsg:
+    sec, nanosec = divmod(round(t * 1e9), 1_000_000_000)
+    return TimeMsg(sec=sec, nanosec=nanosec)
+
+
+def _vec(v: np.ndarray) -> Vector3:
+    return Vector3(x=float(v[0]), y=float(v[1]), z=float(v[2]))
+
+
+def _point(v: np.ndarray) -> Point:
+    return Point(x=float(v[0]), y=float(v[1]), z=float(v[2]))
+
+
+def _quat(q: np.ndarray) -> Quaternion:
+    return Quaternion(x=float(q[0]), y=float(q[1]), z=float(q[2]), w=float(q[3]))
+
+
+class SimulatorNode(Node):
+    def __init__(self) -> None:
+        super().__init__(NODE_NAME)
+        self._binding = ParameterBinding(self, SPECS, SimParams.from_values, self._on_change)
+        p = self._binding.params
+        try:
+            self._sim = make_simulation(p)
+        except (OSError, ValueError) as err:
+            raise ParameterError(f"cannot load the robot: {err}") from None
+        qos = QoSProfile(depth=10)
+        self._pub_clock = self.create_publisher(ClockMsg, "/clock", qos)
+        self._pub_joints = self.create_publisher(JointState, "joint_states", qos)
+        self._pub_imu = self.create_publisher(Imu, "imu", qos)
+        self._pub_wrench = {
+            s: self.create_publisher(WrenchStamped, f"{s}_foot_wrench", qos) for s in SIDES
+        }
+        self._pub_base = self.create_publisher(PoseStamped, "ground_truth/base_pose", qos)
+        self._pub_com = self.create_publisher(PointStamped, "ground_truth/com", qos)
+        self._pub_zmp = self.create_publisher(PointStamped, "ground_truth/zmp", qos)
+        self._pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", qos)
+        self.create_subscription(
+            JointState, "joint_command", self._on_command, QoSProfile(depth=100)
+        )
+        self._sole_frames = {"left": p.left_foot_frame, "right": p.right_foot_frame}
+        self._rejected = 0
+        self._stats = TickStats()
+        self._schedule_push(p)
+        wall = Clock(clock_type=ClockType.STEADY_TIME)
+        self._wall = wall
+        self._anchor = (wall.now().nanoseconds * 1e-9, self._sim.time)
+        period = 1.0 / p.rate
+        self.create_timer(period / p.real_time_factor, self._tick, clock=wall)
+        self.create_timer(1.0, self._publish_diagnostics, clock=wall)
+        sm = self._sim.sm
+        self.get_logger().info(
+            f"simulating {len(sm.joint_names)} joints, {sm.mass:.2f} kg at "
+            f"{p.real_time_factor:g}x real time, servo at {1.0 / p.timestep:.0f} Hz"
+        )
+
+    def _on_change(self, new: SimParams, changed: set[str]) -> str | None:
+        fixed = changed - LIVE_PARAMETERS
+        if fixed:
+            return f"{', '.join(sorted(fixed))}: apply at start-up; restart the node"
+        self._schedule_push(new)
+        return None
+
+    def _schedule_push(self, p: SimParams) -> None:
+        impulse = np.array([p.push_impulse_x, p.push_impulse_y, 0.0])
+        if impulse.any():
+            start = max(p.push_time, self._sim.time)
+            self._sim.push(Push(start, p.push_duration, impulse / p.push_duration))
+
+    def _on_command(self, msg: JointState) -> None:
+        n = len(msg.name)
+        try:
+            index = self._sim.order(msg.name)
+            if len(msg.position) != n or len(msg.velocity) not in (0, n) or len(
+                msg.effort
+            ) not in (0, n):
+                raise ValueError("position, velocity, effort sizes do not match name")
+            fields = [np.asarray(f, dtype=float) if len(f) else np.zeros(n)
+                      for f in (msg.position, msg.velocity, msg.effort)]
+            if not all(np.all(np.isfinite(f)) for f in fields):
+                raise ValueError("non-finite values")
+        except (KeyError, ValueError) as err:
+            self._rejected += 1
+            self.get_logger().warn(f"rejected a joint_command: {err}", throttle_duration_sec=5.0)
+            return
+        q, v, tau = (target.copy() for target in self._sim.servo.targets(self._sim.time))
+        q[index], v[index], tau[index] = fields
+        self._sim.command(JointCommand(self._sim.time, q, v, tau))
+
+    def _tick(self) -> None:
+        p, sim = self._binding.params, self._sim
+        start = self._wall.now().nanoseconds * 1e-9
+        wall0, sim0 = self._anchor
+        goal = sim0 + (start - wall0) * p.real_time_factor
+        limit = sim.time + MAX_CATCH_UP / p.rate
+        if goal > limit:  # cannot keep up: run slower than asked instead of spiralling
+            self._stats.missed(1)
+            self._anchor = (start, limit)
+            goal = limit
+        sim.step_until(goal)
+        self._publish()
+        self._stats.tick(start, self._wall.now().nanoseconds * 1e-9 - start)
+
+    def _publish(self) -> None:
+        sim, p = self._sim, self._binding.params
+        stamp = _stamp(sim.time)
+        self._pub_clock.publish(ClockMsg(clock=stamp))
+        q, v, tau = sim.joint_state()
+        self._pub_joints.publish(
+            JointState(
+                header=Header(stamp=stamp),
+                name=list(sim.sm.joint_names),
+                position=q.tolist(),
+                velocity=v.tolist(),
+                effort=tau.tolist(),
+            )
+        )
+        imu = sim.imu()
+        self._pub_imu.publish(
+            Imu(
+                header=Header(stamp=stamp, frame_id=p.imu_frame),
+                orientation=_quat(imu.orientation),
+                angular_velocity=_vec(imu.angular_velocity),
+                linear_acceleration=_vec(imu.linear_acceleration),
+            )
+        )
+        for side in SIDES:
+            w = sim.foot_wrench(side)
+            self._pub_wrench[side].publish(
+                WrenchStamped(
+                    header=Header(stamp=stamp, frame_id=self._sole_frames[side]),
+                    wrench=Wrench(force=_vec(w.force), torque=_vec(w.torque)),
+                )
+            )
+        truth = sim.truth()
+        world = Header(stamp=stamp, frame_id=p.frame_id)
+        self._pub_base.publish(
+            PoseStamped(
+                header=world,
+                pose=Pose(
+                    position=_point(truth.base_position),
+                    orientation=_quat(truth.base_orientation),
+                ),
+            )
+        )
+        self._pub_com.publish(PointStamped(header=world, point=_point(truth.com)))
+        if truth.zmp is not None:
+            self._pub_zmp.publish(PointStamped(header=world, point=_point(truth.zmp)))
+
+    def _publish_diagnostics(self) -> None:
+        sim = self._sim
+        fallen = sim.fallen()
+        values = {
+            **self._stats.summary(),
+            "sim_time": round(sim.time, 3),
+            "base_height": round(sim.base_height(), 4),
+            "rejected_commands": self._rejected,
+        }
+        status = DiagnosticStatus(
+            level=DiagnosticStatus.ERROR if fallen else DiagnosticStatus.OK,
+            name=f"{self.get_name()}: physics",
+            message="fallen (base below fall_height)" if fallen else "standing",
+            hardware_id=self.get_fully_qualified_name(),
+            values=[KeyValue(key=str(k), value=str(v)) for k, v in values.items()],
+        )
+        self._pub_diag.publish(
+            DiagnosticArray(header=Header(stamp=_stamp(sim.time)), status=[status])
+        )
+
+
+def main() -> None:
+    raise SystemExit(run(SimulatorNode, NODE_NAME))
