@@ -38,6 +38,11 @@ from lipm_walk_gen.lipm import AxisMotion, PlanarMotion, Poly, derivative, horne
 from lipm_walk_gen.params import WalkParams
 
 _GRID = np.linspace(0.0, 1.0, 65)
+# The weight shift's ZMP shape functions on the grid (``_shift_axis``), where h > 0.
+_SHIFT_G = 3.0 * _GRID**2 - 2.0 * _GRID**3
+_SHIFT_H = _GRID**2 * (1.0 - _GRID)
+_SHIFT_INNER = _SHIFT_H > 1e-9
+_SHIFT_G_INNER, _SHIFT_H_INNER = _SHIFT_G[_SHIFT_INNER], _SHIFT_H[_SHIFT_INNER]
 REST_DURATION_FACTORS = (1.0, 1.5, 2.0, 3.0)
 """Durations tried for the final weight shift, in units of weight_shift_time."""
 
@@ -81,11 +86,9 @@ def _shift_axis(
 
     base = end_velocity(0.0)
     c = (target_velocity - base) / (end_velocity(1.0) - base)
-    g = 3.0 * _GRID**2 - 2.0 * _GRID**3
-    h = _GRID**2 * (1.0 - _GRID)
-    inner = h > 1e-9
-    low = np.max((bounds[0] - delta * g[inner]) / h[inner])
-    high = np.min((bounds[1] - delta * g[inner]) / h[inner])
+    g, h = _SHIFT_G_INNER, _SHIFT_H_INNER
+    low = np.max((bounds[0] - delta * g) / h)
+    high = np.min((bounds[1] - delta * g) / h)
     return cubic(float(min(max(c, low), high)))
 
 
@@ -139,11 +142,14 @@ def _binomial_power(total: float, power: int) -> Poly:
 
 
 def _rest_axis(x0: float, v0: float, duration: float, t_c: float) -> Poly:
-    """ZMP p = x - T_c^2 x'' of the CoM path x = c0 tau^4 + c1 tau^5 from (x0, v0) to rest at 0."""
+    """ZMP p = x - T_c^2 x'' of the CoM path x = c0 tau^4 + c1 tau^5 from (x0, v0) to rest at 0.
+
+    At t = 0 (tau = T): c0 T^4 + c1 T^5 = x0 and -4 c0 T^3 - 5 c1 T^4 = v0 (dtau/dt = -1), so
+    c0 = 5 x0 / T^4 + v0 / T^3 and c1 = -(4 x0 / T^5 + v0 / T^4).
+    """
     t = duration
-    c0, c1 = np.linalg.solve(
-        np.array([[t**4, t**5], [-4.0 * t**3, -5.0 * t**4]]), np.array([x0, v0])
-    )
+    c0 = 5.0 * x0 / t**4 + v0 / t**3
+    c1 = -(4.0 * x0 / t**5 + v0 / t**4)
     quartic, quintic = _binomial_power(t, 4), _binomial_power(t, 5)
     com = tuple(float(c0 * a + c1 * b) for a, b in zip((*quartic, 0.0), quintic, strict=True))
     acc = derivative(derivative(com))
@@ -151,7 +157,7 @@ def _rest_axis(x0: float, v0: float, duration: float, t_c: float) -> Poly:
 
 
 def _excess(poly: Poly, duration: float, bounds: tuple[float, float]) -> float:
-    values = np.array([horner(poly, u * duration) for u in _GRID])
+    values = horner(poly, _GRID * duration)  # Horner on the whole grid at once
     return float(max(np.max(values - bounds[1]), np.max(bounds[0] - values)))
 
 
