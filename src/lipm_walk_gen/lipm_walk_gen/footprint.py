@@ -60,6 +60,61 @@ def rectangle_distance(
     return np.where(_separated(ca, cb), d, 0.0)
 
 
+def rectangle_gap(
+    x_a: float, y_a: float, yaw_a: float, x_b: float, y_b: float, yaw_b: float, length: float,
+    width: float,
+) -> tuple[float, float, float]:
+    """``rectangle_distance`` of one pair on plain floats, and the direction it is measured in.
+
+    Returns (distance, n_x, n_y): n is the unit vector from the nearest point of B to the
+    nearest point of A, i.e. the gradient of the distance when A translates ((0, 0) where they
+    overlap). Overlap is decided on the four edge axes (separating-axis theorem, as
+    ``_separated``); disjoint convex polygons are nearest at a vertex of one of them, so the
+    distance is the smallest distance from a corner of either sole to the other, filled,
+    rectangle: in that rectangle's frame max(|u| - L/2, 0) and max(|v| - W/2, 0) are the offsets
+    from it. The swing detour's inner loop calls this, where numpy's per-call cost dominates.
+    """
+    hl, hw = 0.5 * length, 0.5 * width
+    rel = yaw_a - yaw_b
+    cr, sr = math.cos(rel), math.sin(rel)
+    acr, asr = abs(cr), abs(sr)
+    cb, sb = math.cos(yaw_b), math.sin(yaw_b)
+    dx, dy = x_a - x_b, y_a - y_b
+    # A's centre in B's frame (u, v); B's centre in A's frame is -(ua, va).
+    u, v = cb * dx + sb * dy, cb * dy - sb * dx
+    ua, va = cr * u + sr * v, cr * v - sr * u
+    along = hl * (1.0 + acr) + hw * asr
+    across = hl * asr + hw * (1.0 + acr)
+    if max(abs(u) - along, abs(v) - across, abs(ua) - along, abs(va) - across) <= 0.0:
+        return 0.0, 0.0, 0.0
+    best, best_u, best_v, from_b = math.inf, 0.0, 0.0, True
+    # Corners of A in B's frame: (u, v) + R(rel)(+-hl, +-hw); corners of B in A's frame:
+    # -(ua, va) + R(-rel)(+-hl, +-hw). Each against the +-hl x +-hw rectangle.
+    for cu, cv, k_s, in_b in ((u, v, sr, True), (-ua, -va, -sr, False)):
+        ax, ay, bx, by = cr * hl, k_s * hl, -k_s * hw, cr * hw
+        for pu, pv in (
+            (cu + ax + bx, cv + ay + by), (cu + ax - bx, cv + ay - by),
+            (cu - ax + bx, cv - ay + by), (cu - ax - bx, cv - ay - by),
+        ):
+            ou, ov = abs(pu) - hl, abs(pv) - hw
+            if ou > 0.0:
+                if ov > 0.0:
+                    d = math.hypot(ou, ov)
+                else:
+                    d, ov = ou, 0.0
+            elif ov > 0.0:
+                d, ou = ov, 0.0
+            else:
+                continue
+            if d < best:
+                best, best_u, best_v, from_b = d, math.copysign(ou, pu), math.copysign(ov, pv), in_b
+    # (best_u, best_v): from the nearest point of the rectangle to the corner, in its frame.
+    if from_b:  # a corner of A off B: B -> A, rotate by yaw_b
+        return best, (cb * best_u - sb * best_v) / best, (sb * best_u + cb * best_v) / best
+    ca, sa = math.cos(yaw_a), math.sin(yaw_a)  # a corner of B off A: A -> B, reversed
+    return best, -(ca * best_u - sa * best_v) / best, -(sa * best_u + ca * best_v) / best
+
+
 def convex_hull(points: np.ndarray) -> np.ndarray:
     """Counter-clockwise convex hull (K, 2) of points (M, 2) (Andrew's monotone chain)."""
     pts = sorted({(float(x), float(y)) for x, y in np.asarray(points)})

@@ -19,7 +19,7 @@ import math
 
 import numpy as np
 
-from lipm_walk_gen.footprint import rectangle_distance, separation_lower_bound
+from lipm_walk_gen.footprint import rectangle_gap, separation_lower_bound
 from lipm_walk_gen.rotation import wrap_angle
 
 Pose2 = tuple[float, float, float]
@@ -33,6 +33,7 @@ more there would demand an unbounded detour amplitude."""
 
 _CHECKS = np.linspace(0.0, 1.0, 41)
 
+
 def _blend[T: (float, np.ndarray)](tau: T) -> T:
     return tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau))
 
@@ -40,6 +41,16 @@ def _blend[T: (float, np.ndarray)](tau: T) -> T:
 def _bump[T: (float, np.ndarray)](tau: T) -> T:
     lift = tau * (1.0 - tau)
     return 64.0 * lift * lift * lift
+
+
+# The inner check points (bump > 1e-3: the detour can act there) and their blend and bump
+# values, computed once; as arrays for the vectorised bound, as floats for the exact loop.
+_INNER_TAU = _CHECKS[_bump(_CHECKS) > 1e-3]
+_INNER_BLEND, _INNER_BUMP = _blend(_INNER_TAU), _bump(_INNER_TAU)
+_INNER_MARGIN = DETOUR_MARGIN * _INNER_BUMP
+_INNER_FLOATS = tuple(
+    zip(_INNER_BLEND.tolist(), _INNER_BUMP.tolist(), _INNER_MARGIN.tolist(), strict=True)
+)
 
 
 class SwingTrajectory:
@@ -67,29 +78,110 @@ class SwingTrajectory:
         self._fit_detour(support, foot)
 
     def _horizontal[T: (float, np.ndarray)](self, tau: T) -> tuple[T, T, T]:
-        s, b = _blend(tau), self._detour * _bump(tau)
+        return self._path(_blend(tau), _bump(tau))
+
+    def _path[T: (float, np.ndarray)](self, s: T, bump: T) -> tuple[T, T, T]:
+        """x, y, yaw at blend value s = _blend(tau) and bump = _bump(tau)."""
+        b = self._detour * bump
         x = self.start[0] + s * (self.end[0] - self.start[0]) + b * self._outward[0]
         y = self.start[1] + s * (self.end[1] - self.start[1]) + b * self._outward[1]
         return x, y, self.start[2] + s * self._dyaw
 
     def _fit_detour(self, support: Pose2, foot: tuple[float, float, float]) -> None:
-        """Grow the detour until every inner check point keeps the separation."""
+        """Grow the detour until every inner check point keeps the separation.
+
+        Each round grows the detour by max(deficit / bump) over the inner check points (deficit
+        = separation + margin - distance), at most four rounds. The exact distance is computed
+        only where it can decide that maximum: ``lower`` keeps, per point, a lower bound of its
+        distance as an affine function of the detour growth (value, slope). At first it is the
+        cheap separating-axis bound: the gap |p| - e along the best axis, whose projection p
+        changes by db bump (axis . outward), so |p| >= sign(p) p gives the slope. Once a
+        point's distance is computed, the distance to a convex set being convex along a
+        translation, its tangent (slope bump n.outward, n the direction of the distance) bounds
+        it for every later growth. A point's deficit is at most separation + margin - value:
+        points are taken by that upper bound, largest first, until it cannot beat the largest
+        exact ratio of the round.
+        """
         length, width, separation = foot
-        sup_xy, sup_yaw = np.array(support[:2]), np.array(support[2])
-        bump = _bump(_CHECKS)
-        inner = bump > 1e-3
-        x, y, yaw = self._horizontal(_CHECKS)
-        bound = separation_lower_bound(np.stack([x, y], -1), yaw, sup_xy, support[2], length,
-                                       width)
-        if np.all(bound[inner] >= separation + DETOUR_MARGIN * bump[inner]):
+        if self._clear_sideways(support, length, width, separation):
             return
+        x, y, yaw = self._path(_INNER_BLEND, _INNER_BUMP)
+        bound = separation_lower_bound(np.stack([x, y], -1), yaw, np.array(support[:2]),
+                                       support[2], length, width)
+        if np.all(bound >= separation + _INNER_MARGIN):
+            return
+        sx, sy, syaw = support
+        ox, oy = self._outward
+        need = (separation + _INNER_MARGIN).tolist()
+        slopes = self._bound_slopes(x - sx, y - sy, yaw, syaw, length, width).tolist()
+        # Points whose bound clears and cannot drop (slope >= 0) are done for good.
+        active = {
+            k: (low, rate) for k, (low, rate) in enumerate(zip(bound.tolist(), slopes, strict=True))
+            if low < need[k] or rate < 0.0
+        }
         for _ in range(4):
-            x, y, yaw = self._horizontal(_CHECKS)
-            gap = rectangle_distance(np.stack([x, y], -1), yaw, sup_xy, sup_yaw, length, width)
-            deficit = separation + DETOUR_MARGIN * bump[inner] - gap[inner]
-            if not np.any(deficit > 0.0):
+            candidates = sorted(
+                ((need[k] - low) / _INNER_FLOATS[k][1], k)
+                for k, (low, _) in active.items() if low < need[k]
+            )
+            grow = 0.0
+            for most, k in reversed(candidates):
+                if most <= grow:
+                    break
+                s, bump, _ = _INNER_FLOATS[k]
+                px, py, pyaw = self._path(s, bump)
+                gap, nx, ny = rectangle_gap(px, py, pyaw, sx, sy, syaw, length, width)
+                active[k] = (gap, bump * (nx * ox + ny * oy))
+                deficit = need[k] - gap
+                if deficit > 0.0 and deficit / bump > grow:
+                    grow = deficit / bump
+            if grow == 0.0:
                 return
-            self._detour += float(np.max(np.maximum(deficit, 0.0) / bump[inner]))
+            self._detour += grow
+            moved = ((k, low + grow * rate, rate) for k, (low, rate) in active.items())
+            active = {k: (low, rate) for k, low, rate in moved if low < need[k] or rate < 0.0}
+
+    def _clear_sideways(
+        self, support: Pose2, length: float, width: float, separation: float
+    ) -> bool:
+        """True if the support sole's own lateral axis alone keeps every inner check point clear.
+
+        That axis is one of ``separation_lower_bound``'s four, so this is a cheaper sufficient
+        test of the same condition (the common case: the swing foot passes beside the support
+        foot). Without detour the path in the support frame is affine in the blend value s:
+        the lateral offset v0 + s (v1 - v0) and the relative yaw psi0 + s dyaw.
+        """
+        c, s = math.cos(support[2]), math.sin(support[2])
+        side = self._outward[0] * -s + self._outward[1] * c  # +1 left swing foot, -1 right
+        v0 = side * (c * (self.start[1] - support[1]) - s * (self.start[0] - support[0]))
+        v1 = side * (c * (self.end[1] - support[1]) - s * (self.end[0] - support[0]))
+        psi = (self.start[2] - support[2]) + _INNER_BLEND * self._dyaw
+        across = 0.5 * (length * np.abs(np.sin(psi)) + width * (1.0 + np.abs(np.cos(psi))))
+        gap = v0 + _INNER_BLEND * (v1 - v0) - across
+        return bool(np.all(gap >= separation + _INNER_MARGIN))
+
+    def _bound_slopes(
+        self, dx: np.ndarray, dy: np.ndarray, yaw: np.ndarray, support_yaw: float, length: float,
+        width: float,
+    ) -> np.ndarray:
+        """Per inner check point, d(bound)/d(detour) of ``separation_lower_bound``'s best axis,
+        as a lower bound: sign(p) bump (axis . outward), p the projection on that axis."""
+        ox, oy = self._outward
+        ca, sa = np.cos(yaw), np.sin(yaw)
+        cb, sb = math.cos(support_yaw), math.sin(support_yaw)
+        rel = yaw - support_yaw
+        cd, sd = np.abs(np.cos(rel)), np.abs(np.sin(rel))
+        along = 0.5 * (length * (1.0 + cd) + width * sd)
+        across = 0.5 * (length * sd + width * (1.0 + cd))
+        proj = np.array(
+            (dx * ca + dy * sa, dy * ca - dx * sa, dx * cb + dy * sb, dy * cb - dx * sb)
+        )
+        gaps = np.abs(proj) - np.array((along, across, along, across))
+        rate = np.array((ca * ox + sa * oy, ca * oy - sa * ox, np.full_like(ca, cb * ox + sb * oy),
+                         np.full_like(ca, cb * oy - sb * ox)))
+        best = np.argmax(gaps, axis=0)
+        columns = np.arange(best.size)
+        return _INNER_BUMP * np.sign(proj[best, columns]) * rate[best, columns]
 
     @property
     def detour(self) -> float:
