@@ -18,6 +18,7 @@ EXECUTABLES = [
     ("lipm_teleop", "virtual_gamepad", "virtual_gamepad", "rate:=-5.0"),
     ("lipm_teleop", "gamepad_bridge", "gamepad_bridge", "deadzone:=2.0"),
     ("lipm_stabilizer", "stabilizer", "stabilizer", "sensor_timeout:=-1.0"),
+    ("lipm_sim", "simulator", "simulator", "real_time_factor:=-1.0"),
 ]
 IDS = [e[1] for e in EXECUTABLES]
 

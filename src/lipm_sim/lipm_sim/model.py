@@ -66,7 +66,6 @@ class SimModel:
     effort_limit: np.ndarray
     leg: np.ndarray  # per actuated joint: True on a chain from the base to a foot
     root_body: int
-    imu_site: int
     imu_quat_adr: int
     imu_gyro_adr: int
     imu_accel_adr: int
@@ -248,7 +247,6 @@ def _index(
         effort_limit=model.actuator_ctrlrange[:, 1].copy(),
         leg=np.array([int(j.bodyid[0]) in chains for j in joints]),
         root_body=1,
-        imu_site=mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, "imu"),
         imu_quat_adr=sid("imu_quat"),
         imu_gyro_adr=sid("imu_gyro"),
         imu_accel_adr=sid("imu_accel"),

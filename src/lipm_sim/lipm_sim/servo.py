@@ -51,11 +51,6 @@ class JointServo:
         self._prev: JointCommand | None = None
         self._last: JointCommand | None = None
 
-    @property
-    def last(self) -> JointCommand | None:
-        """The newest command, if any arrived."""
-        return self._last
-
     def hold(self, q: np.ndarray) -> None:
         """Hold posture ``q`` (no feed-forward) until commands arrive; forget any stream."""
         self._held = (np.asarray(q, float).copy(), np.zeros_like(q), np.zeros_like(q))

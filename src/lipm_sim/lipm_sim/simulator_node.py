@@ -95,7 +95,8 @@ class SimulatorNode(Node):
         self._schedule_push(p)
         wall = Clock(clock_type=ClockType.STEADY_TIME)
         self._wall = wall
-        self._anchor = (wall.now().nanoseconds * 1e-9, self._sim.time)
+        self._periods = 0  # publish periods simulated (the simulation starts at time 0)
+        self._anchor = (wall.now().nanoseconds * 1e-9, 0)  # (wall time, periods) pacing origin
         period = 1.0 / p.rate
         self.create_timer(period / p.real_time_factor, self._tick, clock=wall)
         self.create_timer(1.0, self._publish_diagnostics, clock=wall)
@@ -139,17 +140,19 @@ class SimulatorNode(Node):
         self._sim.command(JointCommand(self._sim.time, q, v, tau))
 
     def _tick(self) -> None:
+        """Simulate and publish every period now due (at most ``MAX_CATCH_UP``)."""
         p, sim = self._binding.params, self._sim
         start = self._wall.now().nanoseconds * 1e-9
-        wall0, sim0 = self._anchor
-        goal = sim0 + (start - wall0) * p.real_time_factor
-        limit = sim.time + MAX_CATCH_UP / p.rate
-        if goal > limit:  # cannot keep up: run slower than asked instead of spiralling
-            self._stats.missed(1)
-            self._anchor = (start, limit)
-            goal = limit
-        sim.step_until(goal)
-        self._publish()
+        wall0, k0 = self._anchor
+        due = k0 + int((start - wall0) * p.real_time_factor * p.rate) - self._periods
+        if due > MAX_CATCH_UP:  # cannot keep up: run slower than asked instead of spiralling
+            self._stats.missed(due - MAX_CATCH_UP)
+            due = MAX_CATCH_UP
+            self._anchor = (start, self._periods + due)
+        for _ in range(due):
+            self._periods += 1
+            sim.step_until(self._periods / p.rate)
+            self._publish()
         self._stats.tick(start, self._wall.now().nanoseconds * 1e-9 - start)
 
     def _publish(self) -> None:
