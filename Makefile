@@ -6,7 +6,7 @@ PYTEST_ARGS ?=
 # make demo SCENARIO=circle (a name in lipm_teleop's config/scenarios) or SCENARIO=path/to.yaml
 SCENARIO ?= paper_experiment
 
-.PHONY: setup build test lint bench demo clean
+.PHONY: setup build test lint bench sim-eval demo clean
 
 setup build:
 	@bash scripts/setup.sh
@@ -23,6 +23,10 @@ bench: setup
 # The paper's gamepad walk through the whole ROS graph: bag, pictures and summary in demo_output/.
 demo: setup
 	@$(IN_ENV) walk_demo --scenario "$(SCENARIO)" --output demo_output
+
+# The simulated experiments of issue 7 (MuJoCo): paper walk, push, ramp; feedback on and off.
+sim-eval: setup
+	@$(IN_ENV) python -m lipm_sim.sim_eval
 
 clean:
 	rm -rf build install log demo_output
