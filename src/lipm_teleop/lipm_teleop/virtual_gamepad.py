@@ -33,6 +33,11 @@ SPECS: tuple[ParamSpec, ...] = (
         "[s] wait this long for a subscriber on joy before playing (0: start at once)",
         low=0.0, high=600.0, read_only=True,
     ),
+    ParamSpec(
+        "min_subscribers", 1,
+        "play once joy has this many subscribers (e.g. 2: teleop and a recorder)",
+        low=1, high=100, read_only=True,
+    ),
 )
 
 
@@ -42,6 +47,7 @@ class VirtualGamepadParams:
     profile: str
     rate: float
     wait_for_subscriber: float
+    min_subscribers: int
 
     @classmethod
     def from_values(cls, values: Mapping[str, Any]) -> VirtualGamepadParams:

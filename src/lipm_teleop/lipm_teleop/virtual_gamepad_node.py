@@ -1,8 +1,8 @@
 """ROS 2 node `virtual_gamepad`: plays a scenario file as sensor_msgs/Joy, then exits 0.
 
 The Joy messages have the layout of the chosen gamepad profile, so `teleop` with the same
-profile reads them as it would read that pad. Playback starts once `joy` has a subscriber
-(or after `wait_for_subscriber` seconds) and follows the node's clock at `rate`.
+profile reads them as it would read that pad. Playback starts once `joy` has `min_subscribers`
+subscribers (or after `wait_for_subscriber` seconds) and follows the node's clock at `rate`.
 """
 
 from __future__ import annotations
@@ -35,6 +35,7 @@ class VirtualGamepadNode(Node):
         self._start_ns: int | None = None
         self._next = 0
         self._max_wait_ticks = round(p.wait_for_subscriber * p.rate)
+        self._min_subscribers = p.min_subscribers
         self._timer = self.create_timer(1.0 / p.rate, self._on_timer)
         self.get_logger().info(
             f"scenario {path} ({scenario.duration:g} s, {len(samples)} Joy messages at "
@@ -44,7 +45,8 @@ class VirtualGamepadNode(Node):
     def _on_timer(self) -> None:
         now = self.get_clock().now()
         if self._start_ns is None:
-            if self._pub.get_subscription_count() == 0 and self._waited < self._max_wait_ticks:
+            waiting = self._pub.get_subscription_count() < self._min_subscribers
+            if waiting and self._waited < self._max_wait_ticks:
                 self._waited += 1
                 return
             self._start_ns = now.nanoseconds
