@@ -48,10 +48,12 @@ def walk_nodes(profile: str) -> tuple[NodeSpec, ...]:
     )
 
 
-def virtual_gamepad(scenario: Path, profile: str) -> NodeSpec:
-    return NodeSpec(
-        "lipm_teleop", "virtual_gamepad", params=(("scenario", str(scenario)), ("profile", profile))
-    )
+def virtual_gamepad(scenario: Path, profile: str, min_subscribers: int = 1) -> NodeSpec:
+    """The scenario player; it starts once ``min_subscribers`` listen (teleop, a recorder)."""
+    params = (("scenario", str(scenario)), ("profile", profile))
+    if min_subscribers > 1:
+        params += (("min_subscribers", str(min_subscribers)),)
+    return NodeSpec("lipm_teleop", "virtual_gamepad", params=params)
 
 
 def domain_id(pid: int) -> int:

@@ -30,7 +30,7 @@ from lipm_walk_gen.robot_replay import (
 )
 from lipm_walk_gen.walk_summary import format_summary
 
-SNAPSHOTS = 6
+SNAPSHOTS = 5
 DPI = 110
 SUPPORT_NAMES = {SUPPORT_DOUBLE: "double support", SUPPORT_LEFT: "left support",
                  SUPPORT_RIGHT: "right support"}

@@ -7,6 +7,7 @@ from collections.abc import Sequence
 
 import numpy as np
 from matplotlib.figure import Figure
+from matplotlib.ticker import MaxNLocator
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
 from lipm_walk_gen.footprint import corners
@@ -69,6 +70,8 @@ def plot_robot_snapshots(
         ax.set_ylabel("y [m]", fontsize=8, labelpad=-2)
         ax.set_zlabel("z [m]", fontsize=8, labelpad=-2)
         ax.tick_params(labelsize=6, pad=0)
+        for axis in (ax.xaxis, ax.yaxis):
+            axis.set_major_locator(MaxNLocator(3))
         ax.set_title(caption, fontsize=9)
     handles = [
         fig.axes[0].plot([], [], color=LIMB_COLOURS[LEFT_LIMB], lw=2.6, label="left limbs")[0],

@@ -213,7 +213,8 @@ def record(scenario: Path, duration: float, bag: Path, profile: str, domain: int
                     processes.start(spec)
                 _wait_for_graph(recorder, processes, {spec.executable for spec in nodes})
                 print(f"[walk_demo] nodes up (ROS_DOMAIN_ID={domain}); playing {scenario}")
-                gamepad = processes.start(virtual_gamepad(scenario, profile))
+                # Teleop and the recorder: the bag holds the scenario's Joy from its start.
+                gamepad = processes.start(virtual_gamepad(scenario, profile, min_subscribers=2))
                 progress = Progress(sys.stdout, duration)
                 deadline = time.monotonic() + duration + GAMEPAD_SLACK
                 while gamepad.popen.poll() is None:
@@ -281,7 +282,7 @@ def main(argv: list[str] | None = None) -> int:
     finally:
         signal.signal(signal.SIGTERM, previous)
         signal.signal(signal.SIGINT, signal.default_int_handler)
-    written = plot_walk.write_outputs(bag, output)
+    written = plot_walk.write_outputs(bag, output, f"walk_demo, scenario {scenario.stem}")
     print(f"[walk_demo] done in {time.monotonic() - began:.0f} s; wrote into {output}/:")
     for path in [bag, *written]:
         print(f"    {path.relative_to(output)}")
