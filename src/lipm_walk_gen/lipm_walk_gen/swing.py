@@ -19,7 +19,7 @@ import math
 
 import numpy as np
 
-from lipm_walk_gen.footprint import rectangle_gap, separation_lower_bound
+from lipm_walk_gen.footprint import rectangle_gap
 from lipm_walk_gen.rotation import wrap_angle
 
 Pose2 = tuple[float, float, float]
@@ -92,28 +92,27 @@ class SwingTrajectory:
 
         Each round grows the detour by max(deficit / bump) over the inner check points (deficit
         = separation + margin - distance), at most four rounds. The exact distance is computed
-        only where it can decide that maximum: ``lower`` keeps, per point, a lower bound of its
-        distance as an affine function of the detour growth (value, slope). At first it is the
-        cheap separating-axis bound: the gap |p| - e along the best axis, whose projection p
-        changes by db bump (axis . outward), so |p| >= sign(p) p gives the slope. Once a
-        point's distance is computed, the distance to a convex set being convex along a
-        translation, its tangent (slope bump n.outward, n the direction of the distance) bounds
-        it for every later growth. A point's deficit is at most separation + margin - value:
-        points are taken by that upper bound, largest first, until it cannot beat the largest
-        exact ratio of the round.
+        only where it can decide that maximum: ``active`` keeps, per point not yet known to
+        stay clear, a lower bound of its distance, affine in the detour growth (value, slope).
+        At first it is the cheap separating-axis bound: the gap |p| - e along the best axis,
+        whose projection p changes by db bump (axis . outward), so |p| >= sign(p) p gives the
+        slope. Once a point's distance is computed, the distance to a convex set being convex
+        along a translation, its tangent (slope bump n.outward, n the direction of the
+        distance) bounds it for every later growth. A point's deficit is at most separation +
+        margin - value: points are taken by that upper bound, largest first, until it cannot
+        beat the largest exact ratio of the round; a point whose bound clears with a slope
+        >= 0 stays clear.
         """
         length, width, separation = foot
         if self._clear_sideways(support, length, width, separation):
             return
-        x, y, yaw = self._path(_INNER_BLEND, _INNER_BUMP)
-        bound = separation_lower_bound(np.stack([x, y], -1), yaw, np.array(support[:2]),
-                                       support[2], length, width)
+        bound, slopes = self._bound_with_slopes(support, length, width)
         if np.all(bound >= separation + _INNER_MARGIN):
             return
         sx, sy, syaw = support
         ox, oy = self._outward
         need = (separation + _INNER_MARGIN).tolist()
-        slopes = self._bound_slopes(x - sx, y - sy, yaw, syaw, length, width).tolist()
+        slopes = slopes.tolist()
         # Points whose bound clears and cannot drop (slope >= 0) are done for good.
         active = {
             k: (low, rate) for k, (low, rate) in enumerate(zip(bound.tolist(), slopes, strict=True))
@@ -160,28 +159,32 @@ class SwingTrajectory:
         gap = v0 + _INNER_BLEND * (v1 - v0) - across
         return bool(np.all(gap >= separation + _INNER_MARGIN))
 
-    def _bound_slopes(
-        self, dx: np.ndarray, dy: np.ndarray, yaw: np.ndarray, support_yaw: float, length: float,
-        width: float,
-    ) -> np.ndarray:
-        """Per inner check point, d(bound)/d(detour) of ``separation_lower_bound``'s best axis,
-        as a lower bound: sign(p) bump (axis . outward), p the projection on that axis."""
+    def _bound_with_slopes(
+        self, support: Pose2, length: float, width: float
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """``separation_lower_bound`` at the inner check points (same formulas) and, as a lower
+        bound of its growth per unit of detour, sign(p) bump (axis . outward) of its best axis
+        (p the projection on that axis), in one pass."""
+        x, y, yaw = self._path(_INNER_BLEND, _INNER_BUMP)
         ox, oy = self._outward
-        ca, sa = np.cos(yaw), np.sin(yaw)
-        cb, sb = math.cos(support_yaw), math.sin(support_yaw)
-        rel = yaw - support_yaw
+        dx, dy = x - support[0], y - support[1]
+        rel = yaw - support[2]
         cd, sd = np.abs(np.cos(rel)), np.abs(np.sin(rel))
         along = 0.5 * (length * (1.0 + cd) + width * sd)
         across = 0.5 * (length * sd + width * (1.0 + cd))
+        ca, sa = np.cos(yaw), np.sin(yaw)
+        cb, sb = math.cos(support[2]), math.sin(support[2])
         proj = np.array(
             (dx * ca + dy * sa, dy * ca - dx * sa, dx * cb + dy * sb, dy * cb - dx * sb)
         )
         gaps = np.abs(proj) - np.array((along, across, along, across))
-        rate = np.array((ca * ox + sa * oy, ca * oy - sa * ox, np.full_like(ca, cb * ox + sb * oy),
-                         np.full_like(ca, cb * oy - sb * ox)))
         best = np.argmax(gaps, axis=0)
         columns = np.arange(best.size)
-        return _INNER_BUMP * np.sign(proj[best, columns]) * rate[best, columns]
+        b_along, b_across = cb * ox + sb * oy, cb * oy - sb * ox
+        rate = np.array((ca * ox + sa * oy, ca * oy - sa * ox, 0.0 * ca + b_along,
+                         0.0 * ca + b_across))
+        slope = _INNER_BUMP * np.sign(proj[best, columns]) * rate[best, columns]
+        return gaps[best, columns], slope
 
     @property
     def detour(self) -> float:
