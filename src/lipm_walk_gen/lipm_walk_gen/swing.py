@@ -48,6 +48,7 @@ def _bump[T: (float, np.ndarray)](tau: T) -> T:
 _INNER_TAU = _CHECKS[_bump(_CHECKS) > 1e-3]
 _INNER_BLEND, _INNER_BUMP = _blend(_INNER_TAU), _bump(_INNER_TAU)
 _INNER_MARGIN = DETOUR_MARGIN * _INNER_BUMP
+_INNER_S_FIRST, _INNER_S_LAST = float(_INNER_BLEND[0]), float(_INNER_BLEND[-1])
 _INNER_FLOATS = tuple(
     zip(_INNER_BLEND.tolist(), _INNER_BUMP.tolist(), _INNER_MARGIN.tolist(), strict=True)
 )
@@ -154,7 +155,18 @@ class SwingTrajectory:
         side = self._outward[0] * -s + self._outward[1] * c  # +1 left swing foot, -1 right
         v0 = side * (c * (self.start[1] - support[1]) - s * (self.start[0] - support[0]))
         v1 = side * (c * (self.end[1] - support[1]) - s * (self.end[0] - support[0]))
-        psi = (self.start[2] - support[2]) + _INNER_BLEND * self._dyaw
+        psi0 = self.start[2] - support[2]
+        # Closed form first: the sole's lateral reach (L/2)|sin psi| + (W/2)|cos psi| grows
+        # with |psi| up to atan(L / W), so on the swing's psi range it is largest at an end;
+        # the offset is affine in s, smallest at the first or last inner point; margin <= 1 x.
+        psi1 = psi0 + self._dyaw
+        hl, hw = 0.5 * length, 0.5 * width
+        if max(abs(psi0), abs(psi1)) <= math.atan2(hl, hw):
+            reach = max(hl * abs(math.sin(a)) + hw * abs(math.cos(a)) for a in (psi0, psi1))
+            lateral = min(v0 + s_k * (v1 - v0) for s_k in (_INNER_S_FIRST, _INNER_S_LAST))
+            if lateral - hw - reach >= separation + DETOUR_MARGIN:
+                return True
+        psi = psi0 + _INNER_BLEND * self._dyaw
         across = 0.5 * (length * np.abs(np.sin(psi)) + width * (1.0 + np.abs(np.cos(psi))))
         gap = v0 + _INNER_BLEND * (v1 - v0) - across
         return bool(np.all(gap >= separation + _INNER_MARGIN))
