@@ -44,7 +44,9 @@ def support_transition(duration: float, t_c: float) -> np.ndarray:
 
 def derivative(poly: Poly) -> Poly:
     """Coefficients of dp/dt."""
-    return tuple(k * poly[k] for k in range(1, len(poly))) or (0.0,)
+    if len(poly) <= 1:
+        return (0.0,)
+    return tuple([k * poly[k] for k in range(1, len(poly))])
 
 
 def horner(poly: Poly, t: float) -> float:
@@ -78,7 +80,7 @@ class AxisMotion:
     __slots__ = ("_alpha", "_beta", "_ddp", "_dp", "_omega", "_p", "zmp")
 
     def __init__(self, zmp: Sequence[float], x0: float, v0: float, t_c: float) -> None:
-        self.zmp: Poly = tuple(float(c) for c in zmp)
+        self.zmp: Poly = tuple(map(float, zmp))
         self._omega = 1.0 / t_c
         self._p = particular_solution(self.zmp, t_c)
         self._dp = derivative(self._p)
