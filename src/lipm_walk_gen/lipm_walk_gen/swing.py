@@ -49,6 +49,7 @@ _INNER_TAU = _CHECKS[_bump(_CHECKS) > 1e-3]
 _INNER_BLEND, _INNER_BUMP = _blend(_INNER_TAU), _bump(_INNER_TAU)
 _INNER_MARGIN = DETOUR_MARGIN * _INNER_BUMP
 _INNER_S_FIRST, _INNER_S_LAST = float(_INNER_BLEND[0]), float(_INNER_BLEND[-1])
+_INNER_ZERO, _INNER_ONE = np.zeros_like(_INNER_TAU), np.ones_like(_INNER_TAU)
 _INNER_FLOATS = tuple(
     zip(_INNER_BLEND.tolist(), _INNER_BUMP.tolist(), _INNER_MARGIN.tolist(), strict=True)
 )
@@ -105,11 +106,10 @@ class SwingTrajectory:
         >= 0 stays clear.
         """
         length, width, separation = foot
-        if self._clear_sideways(support, length, width, separation):
+        found = self._clearance_bound(support, length, width, separation)
+        if found is None:
             return
-        bound, slopes = self._bound_with_slopes(support, length, width)
-        if np.all(bound >= separation + _INNER_MARGIN):
-            return
+        bound, slopes = found
         sx, sy, syaw = support
         ox, oy = self._outward
         need = (separation + _INNER_MARGIN).tolist()
@@ -141,62 +141,57 @@ class SwingTrajectory:
             moved = ((k, low + grow * rate, rate) for k, (low, rate) in active.items())
             active = {k: (low, rate) for k, low, rate in moved if low < need[k] or rate < 0.0}
 
-    def _clear_sideways(
+    def _clearance_bound(
         self, support: Pose2, length: float, width: float, separation: float
-    ) -> bool:
-        """True if the support sole's own lateral axis alone keeps every inner check point clear.
+    ) -> tuple[np.ndarray, np.ndarray] | None:
+        """None if the straight path keeps every inner check point clear, else the cheap bound.
 
-        That axis is one of ``separation_lower_bound``'s four, so this is a cheaper sufficient
-        test of the same condition (the common case: the swing foot passes beside the support
-        foot). Without detour the path in the support frame is affine in the blend value s:
-        the lateral offset v0 + s (v1 - v0) and the relative yaw psi0 + s dyaw.
+        Works in the support foot's frame, where the path without detour is affine in the
+        blend value s: centre (u, v) = (u0, v0) + s (u1 - u0, v1 - v0) and relative yaw
+        psi0 + s dyaw. Three tests, cheapest first, each sufficient for the next:
+        1. closed form on the support sole's lateral axis: the sole's lateral reach
+           (L/2)|sin psi| + (W/2)|cos psi| grows with |psi| up to atan(L / W), so on the
+           swing's psi range it is largest at an end; the offset is affine in s, smallest at
+           the first or last inner point; the margin is at most 1 x DETOUR_MARGIN;
+        2. the same axis at every inner point;
+        3. ``separation_lower_bound`` (the four edge axes; same bound, computed in this frame).
+        If all fail, returns that bound per inner point and, as a lower bound of its growth
+        per unit of detour, sign(p) bump (axis . outward) of its best axis, p the projection
+        on it (the outward axis is the support frame's +-y: the dot products are exact).
         """
         c, s = math.cos(support[2]), math.sin(support[2])
         side = self._outward[0] * -s + self._outward[1] * c  # +1 left swing foot, -1 right
-        v0 = side * (c * (self.start[1] - support[1]) - s * (self.start[0] - support[0]))
-        v1 = side * (c * (self.end[1] - support[1]) - s * (self.end[0] - support[0]))
+        rx0, ry0 = self.start[0] - support[0], self.start[1] - support[1]
+        rx1, ry1 = self.end[0] - support[0], self.end[1] - support[1]
+        u0, v0 = c * rx0 + s * ry0, c * ry0 - s * rx0
+        u1, v1 = c * rx1 + s * ry1, c * ry1 - s * rx1
         psi0 = self.start[2] - support[2]
-        # Closed form first: the sole's lateral reach (L/2)|sin psi| + (W/2)|cos psi| grows
-        # with |psi| up to atan(L / W), so on the swing's psi range it is largest at an end;
-        # the offset is affine in s, smallest at the first or last inner point; margin <= 1 x.
         psi1 = psi0 + self._dyaw
         hl, hw = 0.5 * length, 0.5 * width
         if max(abs(psi0), abs(psi1)) <= math.atan2(hl, hw):
             reach = max(hl * abs(math.sin(a)) + hw * abs(math.cos(a)) for a in (psi0, psi1))
-            lateral = min(v0 + s_k * (v1 - v0) for s_k in (_INNER_S_FIRST, _INNER_S_LAST))
+            lateral = min(side * (v0 + s_k * (v1 - v0)) for s_k in (_INNER_S_FIRST, _INNER_S_LAST))
             if lateral - hw - reach >= separation + DETOUR_MARGIN:
-                return True
+                return None
+        need = separation + _INNER_MARGIN
         psi = psi0 + _INNER_BLEND * self._dyaw
-        across = 0.5 * (length * np.abs(np.sin(psi)) + width * (1.0 + np.abs(np.cos(psi))))
-        gap = v0 + _INNER_BLEND * (v1 - v0) - across
-        return bool(np.all(gap >= separation + _INNER_MARGIN))
-
-    def _bound_with_slopes(
-        self, support: Pose2, length: float, width: float
-    ) -> tuple[np.ndarray, np.ndarray]:
-        """``separation_lower_bound`` at the inner check points (same formulas) and, as a lower
-        bound of its growth per unit of detour, sign(p) bump (axis . outward) of its best axis
-        (p the projection on that axis), in one pass."""
-        x, y, yaw = self._path(_INNER_BLEND, _INNER_BUMP)
-        ox, oy = self._outward
-        dx, dy = x - support[0], y - support[1]
-        rel = yaw - support[2]
-        cd, sd = np.abs(np.cos(rel)), np.abs(np.sin(rel))
-        along = 0.5 * (length * (1.0 + cd) + width * sd)
-        across = 0.5 * (length * sd + width * (1.0 + cd))
-        ca, sa = np.cos(yaw), np.sin(yaw)
-        cb, sb = math.cos(support[2]), math.sin(support[2])
-        proj = np.array(
-            (dx * ca + dy * sa, dy * ca - dx * sa, dx * cb + dy * sb, dy * cb - dx * sb)
-        )
+        cp, sp = np.cos(psi), np.sin(psi)
+        acp, asp = np.abs(cp), np.abs(sp)
+        across = hl * asp + hw * (1.0 + acp)
+        v = v0 + _INNER_BLEND * (v1 - v0)
+        if np.all(side * v - across >= need):
+            return None
+        u = u0 + _INNER_BLEND * (u1 - u0)
+        along = hl * (1.0 + acp) + hw * asp
+        proj = np.array((cp * u + sp * v, cp * v - sp * u, u, v))
         gaps = np.abs(proj) - np.array((along, across, along, across))
         best = np.argmax(gaps, axis=0)
         columns = np.arange(best.size)
-        b_along, b_across = cb * ox + sb * oy, cb * oy - sb * ox
-        rate = np.array((ca * ox + sa * oy, ca * oy - sa * ox, 0.0 * ca + b_along,
-                         0.0 * ca + b_across))
-        slope = _INNER_BUMP * np.sign(proj[best, columns]) * rate[best, columns]
-        return gaps[best, columns], slope
+        bound = gaps[best, columns]
+        if np.all(bound >= need):
+            return None
+        rate = np.array((sp, cp, _INNER_ZERO, _INNER_ONE))  # axis . outward / side
+        return bound, (side * _INNER_BUMP) * np.sign(proj[best, columns]) * rate[best, columns]
 
     @property
     def detour(self) -> float:
