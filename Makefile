@@ -17,8 +17,11 @@ test: setup
 lint: setup
 	@$(IN_ENV) ruff check src tests bench scripts
 
+# Every bench/bench_*.py, each printing its table, then a compact summary. The node benches
+# measure for BENCH_SECONDS (default 60 s walk_generator, 30 s stabilizer): BENCH_SECONDS=10
+# make bench is a quick pass.
 bench: setup
-	@$(IN_ENV) for b in bench/bench_*.py; do echo "== $$b"; python "$$b" || exit 1; done
+	@$(IN_ENV) python bench/run_benches.py
 
 # The paper's gamepad walk through the whole ROS graph: bag, pictures and summary in demo_output/.
 demo: setup

@@ -14,9 +14,11 @@ from pathlib import Path
 import numpy as np
 
 REPO = Path(__file__).resolve().parents[1]
-for _path in ("src/lipm_common", "src/lipm_walk_gen", "src/lipm_stabilizer", "tests/stabilizer"):
+for _path in ("src/lipm_common", "src/lipm_walk_gen", "src/lipm_stabilizer", "tests/stabilizer",
+              "bench"):
     sys.path.insert(0, str(REPO / _path))
 
+from _bench_common import emit_summary, machine_note  # noqa: E402
 from stabilizer_walks import paper_experiment_targets  # noqa: E402
 
 from lipm_stabilizer.params import StabilizerParams  # noqa: E402
@@ -36,6 +38,7 @@ def main() -> None:
         worst = max(worst, d["worst_effort_ratio"])
     ik_us, tick_us = np.array(ik) * 1e6, np.array(tick) * 1e6
     print(f"stabilizer core over the paper's experiment walk: {len(ik)} ticks of 5 ms")
+    print(f"  {machine_note()}")
     for name, t in (("IK solve", ik_us), ("whole tick", tick_us)):
         print(
             f"  {name:10s} median {np.median(t):6.1f} us  p99 {np.percentile(t, 99):6.1f} us  "
@@ -43,6 +46,10 @@ def main() -> None:
         )
     print(f"  IK Newton steps per tick: mean {np.mean(iters):.2f}, max {max(iters)}")
     print(f"  worst feed-forward torque / URDF effort limit: {worst:.3f}")
+    emit_summary("stabilizer core", {
+        "IK p50/p99": f"{np.median(ik_us):.0f}/{np.percentile(ik_us, 99):.0f} us",
+        "tick p50/p99": f"{np.median(tick_us):.0f}/{np.percentile(tick_us, 99):.0f} us",
+    })
 
 
 if __name__ == "__main__":

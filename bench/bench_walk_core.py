@@ -8,12 +8,17 @@ fixes the next foothold and builds its swing trajectory. Reported:
 - every tick (``WalkGenerator.sample``), and the ticks without a touch-down;
 - foothold update: the ticks in which a foot lands (touch-down, next foothold, swing);
 - ``set_command`` (validation and clamping; at rest it also plans the start).
+The walk is run ``RUNS`` times (``BENCH_RUNS`` to change); each figure is the median over the
+runs of that run's statistic (the machine may be shared: one run can be unlucky). Wall time
+(``perf_counter``) is what a real-time loop sees; thread CPU time (``thread_time``) leaves out
+the time the process was not running, i.e. most of what other load adds.
 Figures depend on the machine and its load; they are reported, never asserted.
 """
 
 from __future__ import annotations
 
 import math
+import os
 import sys
 import time
 from pathlib import Path
@@ -22,25 +27,27 @@ import numpy as np
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(REPO / "src" / "lipm_walk_gen"), str(REPO / "src" / "lipm_common")]
+sys.path.insert(0, str(REPO / "bench"))
+
+from _bench_common import emit_summary, machine_note  # noqa: E402
 
 from lipm_walk_gen.generator import WalkGenerator  # noqa: E402
 from lipm_walk_gen.params import WalkParams  # noqa: E402
 from lipm_walk_gen.pattern import StepCommand  # noqa: E402
 
+RUNS = int(os.environ.get("BENCH_RUNS", "3"))
+SERIES = (
+    ("tick", "tick (every sample)"),
+    ("plain", "tick without touch-down"),
+    ("landing", "foothold update (touch-down tick)"),
+    ("command", "set_command"),
+)
 
-def _stats(name: str, seconds: list[float]) -> None:
-    us = np.array(seconds) * 1e6
-    print(
-        f"{name:<38} n={len(us):>7}  median {np.median(us):6.1f} us  "
-        f"p99 {np.percentile(us, 99):6.1f} us  max {us.max():7.1f} us"
-    )
 
-
-def main() -> None:
-    ticks = int(sys.argv[1]) if len(sys.argv) > 1 else 120_000
+def _walk(ticks: int, clock) -> dict[str, list[float]]:
+    """One benchmark walk; the cost of every call, by kind, measured with ``clock``."""
     params = WalkParams.defaults()
     gen = WalkGenerator(params)
-    clock = time.perf_counter
     plain: list[float] = []
     landing: list[float] = []
     commands: list[float] = []
@@ -65,11 +72,36 @@ def main() -> None:
         cost = clock() - start
         (landing if sample.step_index != landed else plain).append(cost)
         landed = sample.step_index
-    print(f"Python {sys.version.split()[0]}, numpy {np.__version__}, {ticks} ticks")
-    _stats("tick (every sample)", plain + landing)
-    _stats("tick without touch-down", plain)
-    _stats("foothold update (touch-down tick)", landing)
-    _stats("set_command", commands)
+    return {"tick": plain + landing, "plain": plain, "landing": landing, "command": commands}
+
+
+def _figures(seconds: list[float]) -> tuple[int, float, float, float]:
+    us = np.array(seconds) * 1e6
+    return len(us), float(np.median(us)), float(np.percentile(us, 99)), float(us.max())
+
+
+def main() -> None:
+    ticks = int(sys.argv[1]) if len(sys.argv) > 1 else 120_000
+    runs = {
+        "wall": [_walk(ticks, time.perf_counter) for _ in range(RUNS)],
+        "cpu": [_walk(ticks, time.thread_time) for _ in range(RUNS)],
+    }
+    print(f"walk generator core: {ticks} ticks per run ({ticks / 200 / 60:.0f} min of pattern "
+          f"time), {RUNS} runs per clock; numpy {np.__version__}")
+    print(f"  {machine_note()}")
+    print("  median over the runs of each run's median / p99 / max [us]")
+    summary: dict[str, str] = {}
+    for clock, walks in runs.items():
+        for key, label in SERIES:
+            per_run = np.array([_figures(w[key])[1:] for w in walks])
+            n = len(walks[0][key])
+            med, p99, worst = np.median(per_run, axis=0)
+            print(f"  {clock:<4} {label:<34} n={n:>7}  median {med:6.1f}  p99 {p99:7.1f}  "
+                  f"max {worst:7.1f}   (p99 of the runs: "
+                  f"{', '.join(f'{v:.0f}' for v in per_run[:, 1])})")
+            if key in ("tick", "landing"):
+                summary[f"{key} {clock} p50/p99"] = f"{med:.0f}/{p99:.0f} us"
+    emit_summary("walk generator core", summary)
 
 
 if __name__ == "__main__":

@@ -1,0 +1,62 @@
+"""Shared by the benchmarks: statistics, the machine-readable summary line, ROS isolation.
+
+Each ``bench_*.py`` prints its own table and, last, one line ``BENCH_SUMMARY {json}`` that
+``run_benches.py`` (``make bench``) gathers into the compact summary at the end. Figures are
+reported, never asserted: they depend on the machine and on what else runs on it.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+
+REPO = Path(__file__).resolve().parents[1]
+SUMMARY_TAG = "BENCH_SUMMARY"
+
+
+def bench_seconds(default: float) -> float:
+    """Measured duration of a node benchmark: ``BENCH_SECONDS`` if set, else ``default``."""
+    value = os.environ.get("BENCH_SECONDS", "")
+    return float(value) if value.strip() else default
+
+
+def percentiles(values: Sequence[float] | np.ndarray) -> dict[str, float]:
+    """p50, p99 and max (NaN for no values)."""
+    a = np.asarray(values, dtype=float)
+    if a.size == 0:
+        return {"p50": float("nan"), "p99": float("nan"), "max": float("nan")}
+    return {
+        "p50": float(np.median(a)),
+        "p99": float(np.percentile(a, 99)),
+        "max": float(a.max()),
+    }
+
+
+def machine_note() -> str:
+    """One line about the machine's load, printed with every table."""
+    load = os.getloadavg()
+    return (
+        f"{os.cpu_count()} CPUs, load average {load[0]:.2f} / {load[1]:.2f} / {load[2]:.2f} "
+        f"(1/5/15 min); Python {sys.version.split()[0]}"
+    )
+
+
+def emit_summary(name: str, items: dict[str, str]) -> None:
+    """The last line of a benchmark: its headline figures, already formatted."""
+    print(f"{SUMMARY_TAG} " + json.dumps({"bench": name, "items": items}), flush=True)
+
+
+def isolated_ros_env(base: dict[str, str] | None = None) -> dict[str, str]:
+    """Environment for a benchmark's ROS processes: a domain of its own, this machine only.
+
+    Domains 200..229 (tests use 100..199, demos 1..99), picked from the PID.
+    """
+    env = dict(os.environ if base is None else base)
+    env["ROS_DOMAIN_ID"] = str(200 + os.getpid() % 30)
+    env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+    return env

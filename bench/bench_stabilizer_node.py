@@ -1,0 +1,155 @@
+"""stabilizer node: end-to-end latency from walk_target to joint_states, one for one.
+
+Run: python bench/bench_stabilizer_node.py [seconds]   (default 30, or BENCH_SECONDS)
+
+Starts the installed ``stabilizer`` (its config file) in a ROS domain of its own. A separate
+publisher process (``_ros_probe.py publish-targets``) sends WalkTargets of a continuous walk
+from the walk generator core at 200 Hz on an absolute schedule and logs when it published each
+stamp; a separate recorder process (``_ros_probe.py record joint_states``) logs when each
+JointState arrived and its stamp (read from the raw message). Matched by stamp, latency =
+arrival - publish on CLOCK_MONOTONIC (one clock for every process of the machine): the
+WalkTarget's serialisation and transport, the node's conversion, feedback + IK + inverse
+dynamics, the JointState's publication and transport back. The first 2 s are left out (the
+first tick solves from the reference posture). Also reported: JointStates missing, and the
+node's own compute time from its ``/diagnostics`` (p50/p99/max per 1 s window). Figures depend
+on the machine and its load; they are reported, never asserted.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _bench_common import (
+    REPO,
+    bench_seconds,
+    emit_summary,
+    isolated_ros_env,
+    machine_note,
+    percentiles,
+)
+
+sys.path.insert(0, str(REPO / "tests"))
+from ros_harness import NodeProcesses
+
+ENV = isolated_ros_env()
+WARMUP = 2.0
+CONFIG = REPO / "src" / "lipm_stabilizer" / "config" / "stabilizer.yaml"
+PROBE = Path(__file__).with_name("_ros_probe.py")
+
+
+def analyse(sent: dict, received: dict) -> dict:
+    published = dict(zip(sent["stamp_ns"], sent["publish_mono_ns"], strict=True))
+    first = sent["publish_mono_ns"][0] + WARMUP * 1e9
+    counted = {s for s, t in published.items() if t >= first}
+    arrivals: dict[int, int] = {}
+    for stamp, t in zip(received["stamp_ns"], received["arrival_mono_ns"], strict=True):
+        arrivals.setdefault(stamp, t)
+    latency = np.array([arrivals[s] - published[s] for s in counted if s in arrivals]) * 1e-6
+    pub_times = np.array(sorted(published[s] for s in counted))
+    span = (pub_times[-1] - pub_times[0]) * 1e-9
+    out = {
+        "seconds": span,
+        "targets": len(counted),
+        "joint_states": int(latency.size),
+        "missing": len(counted) - int(latency.size),
+        "publish_rate_hz": (pub_times.size - 1) / span,
+        "publish_jitter_ms": percentiles(
+            np.abs(np.diff(pub_times) * 1e-6 - sent["period_ns"] * 1e-6)
+        ),
+        "latency_ms": percentiles(latency),
+        "latency_over_2ms": int(np.sum(latency > 2.0)),
+    }
+    windows = [
+        d["values"] for d in received["diagnostics"]
+        if first + 1e9 <= d["arrival_ns"] <= pub_times[-1] + 0.5e9
+    ]
+    if windows:
+        def col(key: str) -> np.ndarray:
+            return np.array([float(w[key]) for w in windows if key in w])
+
+        out["diag_windows"] = len(windows)
+        out["compute_us"] = {
+            "p50": float(np.median(col("compute_us_p50"))),
+            "p99": float(np.median(col("compute_us_p99"))),
+            "p99_worst_window": float(col("compute_us_p99").max()),
+            "max": float(col("compute_us_max").max()),
+        }
+    return out
+
+
+def report(r: dict) -> None:
+    def ms(p: dict) -> str:
+        return f"p50 {p['p50']:6.3f}  p99 {p['p99']:6.3f}  max {p['max']:7.3f} ms"
+
+    print(f"stabilizer node: walk_target -> joint_states over {r['seconds']:.1f} s, "
+          "WalkTargets at 200 Hz from separate processes")
+    print(f"  {machine_note()}")
+    print(f"  targets published         {r['targets']} ({r['publish_rate_hz']:.2f} Hz; "
+          f"schedule jitter {ms(r['publish_jitter_ms'])})")
+    print(f"  joint_states matched      {r['joint_states']} ({r['missing']} missing)")
+    print(f"  latency                   {ms(r['latency_ms'])}  "
+          f"({r['latency_over_2ms']} above 2 ms)")
+    if "compute_us" in r:
+        c = r["compute_us"]
+        print(f"  node compute per target   p50 {c['p50']:6.1f} us  p99 {c['p99']:6.1f} us "
+              f"(median of {r['diag_windows']} 1 s windows; worst window "
+              f"{c['p99_worst_window']:.1f})  max {c['max']:.1f} us")
+
+
+def main() -> int:
+    seconds = float(sys.argv[1]) if len(sys.argv) > 1 else bench_seconds(30.0)
+    log_dir = Path(tempfile.mkdtemp(prefix="bench_stabilizer_node_"))
+    sent_path, recv_path = log_dir / "sent.json", log_dir / "joint_states.json"
+    nodes = NodeProcesses(env=ENV, log_dir=log_dir)
+    recorder = None
+    try:
+        nodes.start("lipm_stabilizer", "stabilizer", ros_args=("--params-file", str(CONFIG)))
+        recorder = subprocess.Popen(
+            [sys.executable, str(PROBE), "record", "joint_states", str(recv_path), "--node",
+             "stabilizer", "--until-idle", "3", "--timeout", str(seconds + 180.0)],
+            env=ENV, stdout=subprocess.PIPE, text=True,
+        )
+        if recorder.stdout.readline().strip() != "READY":
+            raise RuntimeError("the joint_states recorder did not start")
+        publisher = subprocess.run(
+            [sys.executable, str(PROBE), "publish-targets", str(sent_path), "--seconds",
+             str(WARMUP + seconds)],
+            env=ENV, timeout=seconds + 120.0, check=False,
+        )
+        if publisher.returncode != 0:
+            raise RuntimeError(f"the WalkTarget publisher failed; logs in {log_dir}")
+        recorder.wait(30.0)
+    finally:
+        if recorder is not None and recorder.poll() is None:
+            recorder.terminate()
+            recorder.wait(20.0)
+        nodes.stop_all()
+    time.sleep(0.1)
+    if not (sent_path.exists() and recv_path.exists()):
+        print(f"a probe wrote nothing; logs in {log_dir}", file=sys.stderr)
+        return 1
+    result = analyse(json.loads(sent_path.read_text()), json.loads(recv_path.read_text()))
+    report(result)
+    lat = result["latency_ms"]
+    items = {
+        "latency p50": f"{lat['p50']:.2f} ms",
+        "latency p99": f"{lat['p99']:.2f} ms",
+        "latency max": f"{lat['max']:.2f} ms",
+        "missing": str(result["missing"]),
+    }
+    if "compute_us" in result:
+        items["compute p99"] = f"{result['compute_us']['p99']:.0f} us"
+    emit_summary(f"stabilizer node ({result['seconds']:.0f} s)", items)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,209 @@
+"""walk_generator node: rate, jitter, deadline misses and tick compute time while walking.
+
+Run: python bench/bench_walk_node.py [seconds]   (default 60, or BENCH_SECONDS)
+
+Starts the installed ``walk_generator`` (its config file) in a ROS domain of its own, drives it
+walking with StepCommand at 20 Hz (stride, lateral stride and turn varying continuously) and
+measures from a separate subscriber process (``_ros_probe.py record``), which reads each
+``walk_target``'s stamp from the raw message and records its arrival time:
+- achieved rate and inter-arrival jitter (p50, p99, max) of ``walk_target``;
+- stamp -> arrival: how late after its pattern instant a sample arrives (timer lateness, the
+  tick's compute, transport and the probe's own wake-up);
+- deadline misses: the node's own count from ``/diagnostics`` and samples missing from the
+  stamp sequence (a skipped tick leaves a 10 ms stamp gap);
+- the node's tick compute time (compute, message fill, publish), from the p50/p99/max that its
+  ``/diagnostics`` report per 1 s window.
+The window starts 2 s after the first walk command (the weight shift is under way) and ends at
+the last one. Figures depend on the machine and its load; they are reported, never asserted.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _bench_common import (
+    REPO,
+    bench_seconds,
+    emit_summary,
+    isolated_ros_env,
+    machine_note,
+    percentiles,
+)
+
+ENV = isolated_ros_env()
+os.environ.update({k: ENV[k] for k in ("ROS_DOMAIN_ID", "ROS_AUTOMATIC_DISCOVERY_RANGE")})
+sys.path.insert(0, str(REPO / "tests"))
+
+import rclpy  # noqa: E402
+from lipm_msgs.msg import StepCommand  # noqa: E402
+from rclpy.qos import QoSProfile  # noqa: E402
+
+from ros_harness import NodeProcesses  # noqa: E402
+
+RATE = 200.0
+COMMAND_RATE = 20.0
+SETTLE = 2.0
+CONFIG = REPO / "src" / "lipm_walk_gen" / "config" / "walk_generator.yaml"
+
+
+def command(t: float) -> StepCommand:
+    """The walk: forward 0.05..0.25 m per step, sideways +-0.04 m, turning +-0.25 rad."""
+    return StepCommand(
+        walk=True,
+        stride_x=0.15 + 0.1 * math.sin(2.0 * math.pi * t / 9.7),
+        stride_y=0.04 * math.sin(2.0 * math.pi * t / 13.1),
+        turn=0.25 * math.sin(2.0 * math.pi * t / 17.3),
+    )
+
+
+def drive(seconds: float, probe_ready) -> None:
+    """Publish the walk's StepCommands at 20 Hz for ``seconds`` once both listeners are up."""
+    rclpy.init()
+    node = rclpy.create_node("bench_walk_commander")
+    pub = node.create_publisher(StepCommand, "step_command", QoSProfile(depth=10))
+    deadline = time.monotonic() + 30.0
+    # The walk generator and the probe both subscribe step_command.
+    while (pub.get_subscription_count() < 2 or not probe_ready()) and time.monotonic() < deadline:
+        rclpy.spin_once(node, timeout_sec=0.05)
+    if pub.get_subscription_count() < 2:
+        raise RuntimeError("walk_generator or the probe never subscribed to step_command")
+    start = time.monotonic()
+    k = 0
+    while (t := k / COMMAND_RATE) <= seconds:
+        wait = start + t - time.monotonic()
+        if wait > 0:
+            time.sleep(wait)
+        pub.publish(command(t))
+        k += 1
+    node.destroy_node()
+    rclpy.try_shutdown()
+
+
+def analyse(data: dict) -> dict:
+    walk = data["walk_commands_mono_ns"]
+    if not walk:
+        raise RuntimeError("the probe saw no walk command")
+    begin, end = walk[0] + SETTLE * 1e9, walk[-1]
+    mono = np.array(data["arrival_mono_ns"], dtype=np.int64)
+    real = np.array(data["arrival_real_ns"], dtype=np.int64)
+    stamps = np.array(data["stamp_ns"], dtype=np.int64)
+    inside = (mono >= begin) & (mono <= end)
+    mono, real, stamps = mono[inside], real[inside], stamps[inside]
+    period_ns = 1e9 / RATE
+    steps = np.diff(stamps)
+    gaps = np.round(steps / period_ns).astype(int)
+    span = (mono[-1] - mono[0]) * 1e-9
+    out = {
+        "seconds": span,
+        "received": int(mono.size),
+        "expected": round(span * RATE) + 1,
+        "rate_hz": (mono.size - 1) / span,
+        "inter_arrival_ms": percentiles(np.diff(mono) * 1e-6),
+        "jitter_ms": percentiles(np.abs(np.diff(mono) * 1e-6 - 1e3 / RATE)),
+        "stamp_to_arrival_ms": percentiles((real - stamps) * 1e-6),
+        "stamp_missing": int(np.sum(np.clip(gaps - 1, 0, None))),
+        "stamp_not_increasing": int(np.sum(steps <= 0)),
+    }
+    windows = [
+        d["values"] for d in data["diagnostics"]
+        if begin + 1e9 <= d["arrival_ns"] <= end + 0.5e9
+    ]
+    if windows:
+        def col(key: str) -> np.ndarray:
+            return np.array([float(w[key]) for w in windows if key in w])
+
+        out["diag_windows"] = len(windows)
+        out["diag_deadline_misses"] = int(col("deadline_misses_last_s").sum())
+        out["diag_rate_hz"] = percentiles(col("rate_hz"))
+        out["compute_us"] = {
+            "p50": float(np.median(col("compute_us_p50"))),
+            "p99": float(np.median(col("compute_us_p99"))),
+            "p99_worst_window": float(col("compute_us_p99").max()),
+            "max": float(col("compute_us_max").max()),
+        }
+    return out
+
+
+def report(r: dict) -> None:
+    def ms(p: dict) -> str:
+        return f"p50 {p['p50']:6.3f}  p99 {p['p99']:6.3f}  max {p['max']:7.3f} ms"
+
+    print(f"walk_generator node while walking (StepCommand {COMMAND_RATE:g} Hz, strides and turn "
+          f"varying), {r['seconds']:.1f} s measured by a separate subscriber process")
+    print(f"  {machine_note()}")
+    print(f"  walk_target received      {r['received']} of {r['expected']} "
+          f"({r['rate_hz']:.2f} Hz achieved, target {RATE:g} Hz)")
+    print(f"  inter-arrival             {ms(r['inter_arrival_ms'])}")
+    print(f"  jitter |dt - 5 ms|        {ms(r['jitter_ms'])}")
+    print(f"  stamp -> arrival          {ms(r['stamp_to_arrival_ms'])}")
+    print(f"  missing stamps            {r['stamp_missing']} (gaps in the 5 ms sequence), "
+          f"{r['stamp_not_increasing']} repeated or going back")
+    if "compute_us" in r:
+        c = r["compute_us"]
+        print(f"  deadline misses (node)    {r['diag_deadline_misses']} in {r['diag_windows']} "
+              "1 s /diagnostics windows")
+        print(f"  node tick compute         p50 {c['p50']:6.1f} us  p99 {c['p99']:6.1f} us "
+              f"(median of windows; worst window {c['p99_worst_window']:.1f})  max "
+              f"{c['max']:.1f} us")
+    else:
+        print("  no /diagnostics window inside the measurement")
+
+
+def main() -> int:
+    seconds = float(sys.argv[1]) if len(sys.argv) > 1 else bench_seconds(60.0)
+    log_dir = Path(tempfile.mkdtemp(prefix="bench_walk_node_"))
+    out = log_dir / "walk_target.json"
+    nodes = NodeProcesses(env=ENV, log_dir=log_dir)
+    probe = None
+    try:
+        nodes.start("lipm_walk_gen", "walk_generator", ros_args=("--params-file", str(CONFIG)))
+        probe = subprocess.Popen(
+            [sys.executable, str(Path(__file__).with_name("_ros_probe.py")), "record",
+             "walk_target", str(out), "--node", "walk_generator", "--timeout",
+             str(seconds + 120.0)],
+            env=ENV, stdout=subprocess.PIPE, text=True,
+        )
+        ready = {"ok": False}
+
+        def probe_ready() -> bool:
+            if not ready["ok"]:
+                ready["ok"] = probe.stdout.readline().strip() == "READY"
+            return ready["ok"]
+
+        drive(SETTLE + seconds, probe_ready)
+        time.sleep(0.5)
+    finally:
+        if probe is not None:
+            probe.terminate()
+            probe.wait(20.0)
+        nodes.stop_all()
+    if not out.exists():
+        print(f"the probe wrote nothing; logs in {log_dir}", file=sys.stderr)
+        return 1
+    result = analyse(json.loads(out.read_text()))
+    report(result)
+    items = {
+        "rate": f"{result['rate_hz']:.2f} Hz",
+        "jitter p99": f"{result['jitter_ms']['p99']:.2f} ms",
+        "inter-arrival max": f"{result['inter_arrival_ms']['max']:.2f} ms",
+        "missed (node/stamps)": f"{result.get('diag_deadline_misses', 'n/a')}/"
+                                f"{result['stamp_missing']}",
+    }
+    if "compute_us" in result:
+        items["tick p99"] = f"{result['compute_us']['p99']:.0f} us"
+    emit_summary(f"walk_generator node ({result['seconds']:.0f} s)", items)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
