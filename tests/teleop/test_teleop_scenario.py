@@ -27,14 +27,15 @@ def commands(name: str, profile: str):
 @pytest.mark.parametrize("profile", PROFILES)
 def test_paper_experiment_through_the_mapping(profile: str) -> None:
     _, samples, cmds = commands("paper_experiment", profile)
-    assert samples[0].time == 0.0 and samples[-1].time == pytest.approx(21.0)
-    assert len(samples) == 21 * RATE + 1
+    assert samples[0].time == 0.0 and samples[-1].time == pytest.approx(19.0)
+    assert len(samples) == 19 * RATE + 1
     assert all(len(s.axes) == PAD_SIZES[profile][0] for s in samples)
     assert all(len(s.buttons) == PAD_SIZES[profile][1] for s in samples)
     walking = [(t, c) for t, c in cmds if c.walk]
     assert walking[0][0] == pytest.approx(0.5)
-    assert walking[-1][0] < 15.7 and cmds[-1][1].walk is False
-    assert 14.5 < walking[-1][0] - walking[0][0] < 15.5  # 19 steps of 0.8 s
+    assert walking[-1][0] < 14.1 and cmds[-1][1].walk is False
+    # 17 footholds of 0.8 s while walking; the stop adds the capture and the closing step: 19
+    assert 13.0 < walking[-1][0] - walking[0][0] < 14.0
     first_forward = next(t for t, c in walking if c.stride_x > 0.0)
     first_turn = next(t for t, c in walking if c.turn != 0.0)
     first_back = next(t for t, c in walking if c.stride_x < 0.0)

@@ -1,9 +1,10 @@
 # Kajita et al., section 3.3, Fig. 8: walking along a circle. The walking frame turns by
-# pi/10 rad every step, so the robot is back at its start after 20 steps; here 22 steps of
-# 0.8 s with a constant 0.15 m stride, turning left (counter-clockwise, turn > 0).
+# pi/10 rad every step, so the robot is back at its start after 20 steps; here 22 footholds of
+# 0.8 s while walking with a constant 0.15 m stride, turning left (counter-clockwise, turn > 0),
+# then the stop's capture and closing steps: 24 steps in all.
 # Stick values are fractions of the profile's scales: stride_x 0.6 * 0.25 m = 0.15 m and
 # turn 0.924 * 0.34 rad = 0.314 rad = pi/10 (with the shipped scale_turn of 0.34 rad).
-description: Fig. 8 - circle, constant 0.15 m stride, pi/10 rad turn per step, 22 steps
+description: Fig. 8 - circle, constant 0.15 m stride, pi/10 rad turn per step, 24 steps
 duration: 22.0
 frames:
   - time: 0.0
@@ -23,6 +24,6 @@ frames:
     sticks: {stride_x: 0.0, turn: 0.0}
   - time: 18.1
     buttons: [enable, stop]
-    note: stop after 22 steps (0.5 s + 22 x 0.8 s)
+    note: stop after 22 footholds (0.5 s + 22 x 0.8 s); capture and closing steps follow
   - time: 18.6
     buttons: [enable]

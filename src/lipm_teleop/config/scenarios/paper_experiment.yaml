@@ -7,10 +7,12 @@
 #
 # Timeline: walk pressed at 0.5 s; the generator shifts its weight and then steps every 0.8 s,
 # each command applying to the next foothold not yet fixed, so the sticks lead the steps by
-# about one step. 19 steps take 15.2 s: stop is pressed at 15.7 s and the scenario ends at
-# 21.0 s, after the robot has come to rest. Enable (dead-man) is held throughout.
+# about one step. A stop lands two more footholds (the capture step and the closing step, see
+# the walk generator), so stop is pressed at 14.1 s, when 17 footholds are fixed: 19 steps in
+# all. The scenario ends at 19.0 s, after the robot has come to rest. Enable (dead-man) is
+# held throughout.
 description: paper section 4.3 - forward 3 steps, turn right steps 4-11, backward to step 19
-duration: 21.0
+duration: 19.0
 frames:
   - time: 0.0
     buttons: [enable]
@@ -38,12 +40,11 @@ frames:
   - time: 10.4
     sticks: {stride_x: -1.0}
     note: full backward stride (-0.25 m) from step 12
-  - time: 14.2
+  - time: 13.4
     sticks: {stride_x: -1.0}
-  - time: 15.0
-    sticks: {stride_x: 0.0}
-  - time: 15.7
+  - time: 14.1
     buttons: [enable, stop]
-    note: stop after 19 steps; the generator finishes its step and comes to rest
-  - time: 16.2
+    sticks: {stride_x: 0.0}
+    note: stop; with the capture and closing steps the walk has 19 steps, then comes to rest
+  - time: 14.6
     buttons: [enable]
