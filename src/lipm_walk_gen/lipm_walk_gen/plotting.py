@@ -9,6 +9,8 @@ build ``Figure`` objects without pyplot, so no backend is chosen behind the call
 
 from __future__ import annotations
 
+import textwrap
+
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
@@ -49,10 +51,15 @@ def plot_top_view(
     ax.set_aspect("equal")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
-    ax.set_title(title)
+    ax.set_title(_wrapped(title, 75))
     ax.grid(True, lw=0.3)
     ax.legend(loc="best", fontsize=9)
     return fig
+
+
+def _wrapped(title: str, width: int) -> str:
+    """A title folded to fit over the axes (long scenario names otherwise run off the figure)."""
+    return "\n".join(textwrap.fill(line, width) for line in title.split("\n"))
 
 
 def _shade_supports(ax: Axes, t: np.ndarray, support: np.ndarray) -> None:
@@ -82,7 +89,7 @@ def plot_time_series(rec: WalkRecording, title: str) -> Figure:
     pos.set_ylabel("position in odom [m]")
     vel.set_ylabel("velocity [m/s]")
     vel.set_xlabel("time [s]")
-    pos.set_title(title)
+    pos.set_title(_wrapped(title, 110))
     pos.legend(loc="upper left", fontsize=8, ncol=2)
     vel.legend(loc="upper left", fontsize=8, ncol=5)
     return fig
