@@ -287,26 +287,40 @@ def stand_with_zmp_disturbance(stab: Stabilizer, disturbance: np.ndarray, second
     return np.array(errors)
 
 
+ZMP_DISTURBANCE = np.array([0.02, -0.01, 0.0])
+ZMP_SECONDS = 12.0
+
+
+@cache
+def _zmp_errors_without_feedback() -> np.ndarray:
+    return stand_with_zmp_disturbance(
+        make(zmp_feedback_frequency=0.0), ZMP_DISTURBANCE, ZMP_SECONDS
+    )
+
+
 @pytest.mark.parametrize(
     "gains",
     [
         {},
-        {"zmp_feedback_frequency": 1.5},
+        {"zmp_feedback_frequency": 0.5},
         {"zmp_feedback_frequency": 3.0},
         {"zmp_feedback_damping": 0.7},
         {"zmp_feedback_leak": 0.0},
+        {"zmp_feedback_time_constant": 0.2},
     ],
 )
 def test_zmp_feedback_halves_a_constant_zmp_error_and_is_stable(gains: dict) -> None:
-    d = np.array([0.02, -0.01, 0.0])
-    off = stand_with_zmp_disturbance(make(zmp_feedback_frequency=0.0), d, 3.0)
-    on = stand_with_zmp_disturbance(make(**gains), d, 3.0)
-    steady_off = np.abs(off[-100:]).mean(axis=0)
-    steady_on = np.abs(on[-100:]).mean(axis=0)
+    """A constant ZMP offset the tilt does not show (a CoM model error, no IMU): after the
+    ZMP estimate (time constant T) and the offset's poles have settled, the torso offset has
+    removed most of it."""
+    off = _zmp_errors_without_feedback()
+    on = stand_with_zmp_disturbance(make(**gains), ZMP_DISTURBANCE, ZMP_SECONDS)
+    steady_off = np.abs(off[-200:]).mean(axis=0)
+    steady_on = np.abs(on[-200:]).mean(axis=0)
     assert np.all(steady_on <= 0.5 * steady_off), (steady_on, steady_off)
     n = len(on)
-    swing_mid = np.ptp(on[n // 2 : n // 2 + 100], axis=0)
-    swing_end = np.ptp(on[-100:], axis=0)
+    swing_mid = np.ptp(on[n // 2 : n // 2 + 200], axis=0)
+    swing_end = np.ptp(on[-200:], axis=0)
     assert np.all(swing_end <= swing_mid + 1e-6)  # no growing oscillation
 
 
@@ -333,6 +347,9 @@ def test_imu_tilt_produces_an_opposing_correction() -> None:
     theta = out.diagnostics["inclination_correction"]
     assert theta[1] > 0.01 and correction[1] < -0.01  # the legs lean the body back
     assert abs(theta[1]) <= plain.params.inclination_limit
+    # the lean puts the CoM ahead of the commanded one: the torso offset moves back
+    offset = out.diagnostics["com_offset"]
+    assert offset[0] < -1e-4 and abs(offset[1]) < 1e-9
 
 
 def test_no_sensors_is_pure_ik_and_stale_sensors_fade_out() -> None:
@@ -343,11 +360,14 @@ def test_no_sensors_is_pure_ik_and_stale_sensors_fade_out() -> None:
         out = zero_gain.update(t)
         assert np.max(np.abs(out.q - ref.q)) <= 1e-12
         assert np.max(np.abs(out.tau - ref.tau)) <= 1e-9
-    # IMU and wrenches for 0.5 s, then 2.5 s of silence: the corrections relax back smoothly
+    # IMU and wrenches for 0.5 s, then 9.5 s of silence: the corrections relax back smoothly
+    # (the torso offset with the ZMP estimate's time constant, 2 s)
     stab = make()
     lean = pin.exp3(np.array([0.03, 0.03, 0.0]))
     offsets = []
-    for k, t in enumerate(targets[:600]):
+    stand = SyntheticWalk([])
+    for k in range(2000):
+        t = stand.target(k * DT)
         if k < 100:
             stab.set_imu(t.stamp, _imu_quat(stab, lean), np.zeros(3))
             f = np.array([0.0, 0.0, 400.0])

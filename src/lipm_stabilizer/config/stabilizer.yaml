@@ -14,10 +14,11 @@ stabilizer:
     inclination_rate_gain: 0.0  # body inclination control: sole rotation per rad/s of base tilt rate [s]
     inclination_time_constant: 0.05  # first-order lag of the sole correction; it leaks to zero with it [s]
     inclination_limit: 0.1  # bound on the sole correction angle [rad]
-    zmp_feedback_frequency: 2.5  # ZMP feedback: closed-loop natural frequency of the CoM tracking error (0 = off; keep its square below g / z_c) [rad/s]
+    zmp_feedback_frequency: 1.0  # ZMP feedback: closed-loop natural frequency of the CoM tracking error (0 = off) [rad/s]
     zmp_feedback_damping: 1.0  # ZMP feedback: closed-loop damping ratio
     zmp_feedback_leak: 0.1  # ZMP feedback: pull of the torso offset back to zero, relative to the error gain; a constant ZMP error is reduced to leak / (1 + leak) of itself
     zmp_feedback_limit: 0.04  # bound on the horizontal torso (CoM) offset [m]
+    zmp_feedback_time_constant: 2.0  # ZMP feedback: time constant over which the measured ZMP corrects the CoM error estimated from the body tilt [s]
     min_contact_force: 50.0  # vertical force below which a foot (or both) gives no measured ZMP [N]
     ik_max_iterations: 3  # Newton steps per tick (warm-started)
     ik_initial_iterations: 50  # Newton steps on the first tick, from the reference posture

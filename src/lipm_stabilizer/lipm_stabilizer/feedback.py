@@ -6,13 +6,24 @@ rotating the ground under the robot by +theta is, for the legs, the body leaning
 the correction opposes the measured tilt like an inverted pendulum pushed back upright.
 
 ZMP feedback: the horizontal torso (CoM target) offset dx is a second-order state driven by
-the LIPM tracking error. From p = x - x_ddot / omega^2, the real CoM error follows from the
-measured ZMP error and the commanded offset acceleration u = dx_ddot:
-e_x = e_p + u / omega^2, and the law u = -k1 e_x - k2 dx_dot - k0 dx places the poles of the
-tracking error at s^2 + k2 s + k1 (k1 = w^2, k2 = 2 zeta w) with a leak k0 = leak k1 that
-brings dx back to zero. The estimate's own loop gain k1 / omega^2 (active when the measured ZMP
-does not respond to u) is kept below 0.8. Without a measurement e_x is estimated by dx alone
-(no disturbance), so the offset returns to zero along the same stable dynamics.
+an estimate of the CoM error, u = dx_ddot = -k1 e_x - k2 dx_dot - k0 dx: poles of the tracking
+error at s^2 + k2 s + k1 (k1 = w^2, k2 = 2 zeta w), a leak k0 = leak k1 that brings dx back to
+zero. The real CoM is the commanded one (x_ref + dx) plus a disturbance delta, e_x = dx + delta,
+and delta is estimated from two measurements that are good in different frequency bands:
+- the body tilt r (IMU): the commanded posture rotated about the support by r puts the CoM at
+  r x (0, 0, h), i.e. delta_tilt = h (r_y, -r_x); immediate, but blind to a CoM that is off
+  while the body stays upright;
+- the ZMP: from p = x - x_ddot / omega^2, a CoM off by delta moves the measured ZMP by
+  delta - delta_ddot / omega^2 away from the ZMP the commanded motion produces, which is the
+  ZMP of the feed-forward's contact wrenches (whole body, with dx and u in it), not the LIPM
+  reference: their difference is the swing leg's and the trunk's dynamics the robot realises
+  on purpose (in simulation 27 mm rms, stride-periodic). e_p = p_measured - p_feedforward
+  estimates delta at low frequency (there the delta_ddot term vanishes).
+delta = delta_tilt + b, where b follows e_p - delta_tilt through a first-order lag of time
+constant T (a complementary filter: the ZMP above 1 / T is left to the tilt). Signs: leaning or
+a ZMP ahead (+x) means the CoM is ahead, so u < 0 moves the torso back. A constant ZMP offset
+delta (no tilt) is reduced to delta leak / (1 + leak). Without a measurement the estimate keeps
+dx (and b leaks to zero), so the offset returns to zero along the same stable dynamics.
 """
 
 from __future__ import annotations
@@ -89,28 +100,35 @@ class InclinationControl:
 
 
 class ZmpFeedback:
-    """Horizontal torso offset from the LIPM tracking error, per world axis (x, y)."""
+    """Horizontal torso offset from the estimated LIPM tracking error, per world axis (x, y)."""
 
-    def __init__(self, frequency: float, damping: float, leak: float, limit: float):
+    def __init__(
+        self, frequency: float, damping: float, leak: float, limit: float, time_constant: float
+    ):
         self._k1 = frequency**2
         self._k2 = 2.0 * damping * frequency
         self._k0 = leak * self._k1
         self._limit = limit
+        self._T = time_constant
         self.offset = np.zeros(2)  # dx
         self.velocity = np.zeros(2)  # dx_dot
         self.acceleration = np.zeros(2)  # u = dx_ddot of the last tick
+        self.bias = np.zeros(2)  # b: CoM error the ZMP shows and the tilt does not
 
-    def update(self, zmp_error: np.ndarray | None, omega2: float, dt: float) -> np.ndarray:
-        """Advance one tick; ``zmp_error`` = measured - reference ZMP (x, y) or None."""
-        if zmp_error is None:
-            if not (self.offset.any() or self.velocity.any()):
-                return self.offset
-            com_error = self.offset
-        else:
-            # the estimate feeds u back on itself with gain k1 / omega^2 when the measured ZMP
-            # does not follow u (servo lag, saturation): keep that loop gain below 0.8
-            share = min(1.0, 0.8 * omega2 / self._k1) if self._k1 > 0.0 else 1.0
-            com_error = zmp_error + share * self.acceleration / omega2
+    def update(
+        self, zmp_error: np.ndarray | None, tilt: np.ndarray | None, height: float, dt: float
+    ) -> np.ndarray:
+        """Advance one tick; ``zmp_error`` = measured - feed-forward ZMP (x, y) and ``tilt``
+        the body's (``tilt_of``, world x, y), each None when not measured; ``height`` of the
+        CoM above the ZMP."""
+        idle = not (self.offset.any() or self.velocity.any() or self.bias.any())
+        if zmp_error is None and tilt is None and idle:
+            return self.offset
+        # the commanded posture rotated about the support by the tilt: CoM moved by r x (0, 0, h)
+        lean = np.zeros(2) if tilt is None else height * np.array([tilt[1], -tilt[0]])
+        seen = lean if zmp_error is None else zmp_error
+        self.bias = self.bias + (seen - lean - self.bias) * (1.0 - np.exp(-dt / self._T))
+        com_error = self.offset + lean + self.bias
         u = -self._k1 * com_error - self._k2 * self.velocity - self._k0 * self.offset
         velocity = self.velocity + u * dt
         offset = self.offset + velocity * dt

@@ -80,11 +80,10 @@ SPECS: tuple[ParamSpec, ...] = (
     ),
     ParamSpec(
         "zmp_feedback_frequency",
-        2.5,
-        "ZMP feedback: closed-loop natural frequency of the CoM tracking error (0 = off; keep "
-        "its square below g / z_c) [rad/s]",
+        1.0,
+        "ZMP feedback: closed-loop natural frequency of the CoM tracking error (0 = off) [rad/s]",
         low=0.0,
-        high=3.0,
+        high=10.0,
     ),
     ParamSpec(
         "zmp_feedback_damping", 1.0, "ZMP feedback: closed-loop damping ratio", low=0.1, high=5.0
@@ -103,6 +102,14 @@ SPECS: tuple[ParamSpec, ...] = (
         "bound on the horizontal torso (CoM) offset [m]",
         low=0.0,
         high=0.2,
+    ),
+    ParamSpec(
+        "zmp_feedback_time_constant",
+        2.0,
+        "ZMP feedback: time constant over which the measured ZMP corrects the CoM error "
+        "estimated from the body tilt [s]",
+        low=0.01,
+        high=100.0,
     ),
     ParamSpec(
         "min_contact_force",
@@ -187,6 +194,7 @@ class StabilizerParams:
     zmp_feedback_damping: float
     zmp_feedback_leak: float
     zmp_feedback_limit: float
+    zmp_feedback_time_constant: float
     min_contact_force: float
     ik_max_iterations: int
     ik_initial_iterations: int

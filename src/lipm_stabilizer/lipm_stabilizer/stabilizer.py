@@ -17,7 +17,7 @@ import numpy as np
 import pinocchio as pin
 
 from .feedback import InclinationControl, WorldWrench, ZmpFeedback, tilt_of, zmp_from_wrenches
-from .feedforward import SUPPORT_LEFT, SUPPORT_RIGHT, FeedForward
+from .feedforward import SUPPORT_LEFT, SUPPORT_RIGHT, FeedForward, FeedForwardResult
 from .ik import IKSettings, WholeBodyIK
 from .params import StabilizerParams
 from .robot_model import RobotModel, load_robot, resolve_robot_files
@@ -147,6 +147,7 @@ class Stabilizer:
             p.zmp_feedback_damping,
             p.zmp_feedback_leak,
             p.zmp_feedback_limit,
+            p.zmp_feedback_time_constant,
         )
         data = r.full.createData()
         pin.framesForwardKinematics(r.full, data, r.q_ref_full)
@@ -162,6 +163,7 @@ class Stabilizer:
         self._q_prev: np.ndarray | None = None  # reduced
         self._v_prev: np.ndarray | None = None
         self._q_full_prev: np.ndarray | None = None
+        self._ff_prev: FeedForwardResult | None = None
         self._stamp_prev: float | None = None
         self.rejected_imu = 0
         self.rejected_wrench = 0
@@ -204,22 +206,32 @@ class Stabilizer:
     def _fresh(self, stamp: float, sample_stamp: float) -> bool:
         return stamp - sample_stamp <= self.params.sensor_timeout
 
-    def _measured_zmp(self, stamp: float) -> np.ndarray | None:
-        """ZMP from the fresh foot wrenches, placed with the FK of the previous output."""
+    def _zmps(self, stamp: float) -> tuple[np.ndarray | None, np.ndarray | None]:
+        """Measured ZMP (from the fresh foot wrenches) and the ZMP of the contact wrenches the
+        previous output's feed-forward assumed, both placed with that output's FK; None
+        without fresh wrenches."""
         fresh = [w for w in self._wrench.values() if self._fresh(stamp, w.stamp)]
-        if not fresh or self._q_full_prev is None:
-            return None
+        if not fresh or self._q_full_prev is None or self._ff_prev is None:
+            return None, None
         m, d = self.robot.full, self._sensor_data
         pin.forwardKinematics(m, d, self._q_full_prev)
+        soles = {
+            s: pin.updateFramePlacement(m, d, f).translation for s, f in self._sole_frame.items()
+        }
         world = []
         for w in fresh:
             oMs = pin.updateFramePlacement(m, d, w.frame_id)
             force = oMs.rotation @ w.force
             moment = oMs.rotation @ w.torque + np.cross(oMs.translation, force)
-            sole = self._sole_frame[w.side]
-            ground = pin.updateFramePlacement(m, d, sole).translation[2]
-            world.append(WorldWrench(force, moment, float(ground)))
-        return zmp_from_wrenches(world, self.params.min_contact_force)
+            world.append(WorldWrench(force, moment, float(soles[w.side][2])))
+        planned = [
+            WorldWrench(w[:3], w[3:] + np.cross(soles[side], w[:3]), float(soles[side][2]))
+            for side, w in zip(
+                SIDES, (self._ff_prev.left_wrench, self._ff_prev.right_wrench), strict=True
+            )
+        ]
+        limit = self.params.min_contact_force
+        return zmp_from_wrenches(world, limit), zmp_from_wrenches(planned, limit)
 
     # ---- per tick -----------------------------------------------------------------------------
     def _dt(self, stamp: float) -> float:
@@ -254,16 +266,13 @@ class Stabilizer:
         base_rot = _rotation(target.base_orientation)
 
         imu = self._imu
+        tilt = tilt_rate = None
         if imu is not None and self._fresh(target.stamp, imu.stamp):
-            theta = self._inclination.update(
-                tilt_of(imu.base_rotation, base_rot), imu.angular_velocity[:2], dt
-            )
-        else:
-            theta = self._inclination.update(None, None, dt)
-        zmp = self._measured_zmp(target.stamp)
-        omega2 = r.gravity / (target.com[2] - target.zmp[2])
-        error = None if zmp is None else (zmp - target.zmp)[:2]
-        offset = self._zmp.update(error, omega2, dt)
+            tilt, tilt_rate = tilt_of(imu.base_rotation, base_rot), imu.angular_velocity[:2]
+        theta = self._inclination.update(tilt, tilt_rate, dt)
+        zmp, planned = self._zmps(target.stamp)
+        error = None if zmp is None or planned is None else (zmp - planned)[:2]
+        offset = self._zmp.update(error, tilt, target.com[2] - target.zmp[2], dt)
 
         left, right = self._foot_targets(target, theta, dt)
         com = target.com
@@ -285,7 +294,7 @@ class Stabilizer:
             a = (v - self._v_prev) / dt
         q_full = r.full_q(q)
         ff = self._ff.compute(q_full, r.full_v(v), r.full_v(a), target.support, target.zmp, com_acc)
-        self._q_prev, self._v_prev, self._q_full_prev = q, v, q_full
+        self._q_prev, self._v_prev, self._q_full_prev, self._ff_prev = q, v, q_full, ff
         self._stamp_prev = target.stamp
         self.unreachable_ticks += res.unreachable
 
