@@ -13,7 +13,7 @@ import pytest
 
 from lipm_sim.closed_loop import build_loop, target_of
 from lipm_sim.evaluation import _polygon_margin
-from lipm_sim.experiments import STABILIZER_IN_SIM, simulate, straight_walk
+from lipm_sim.experiments import simulate, straight_walk
 from lipm_sim.params import SPECS, SimParams
 from lipm_sim.robot import make_simulation
 from lipm_sim.servo import JointCommand, JointServo
@@ -26,7 +26,7 @@ REPO = Path(__file__).resolve().parents[2]
 
 @cache
 def stabilizer() -> Stabilizer:
-    return Stabilizer(StabilizerParams.from_values(STABILIZER_IN_SIM))
+    return Stabilizer(StabilizerParams.from_values({}))
 
 
 def test_model_matches_the_stabilizers_pinocchio_model() -> None:
@@ -125,8 +125,6 @@ def test_params_file_matches_specs_and_bad_values_are_refused() -> None:
         SimParams.from_values({"real_time_factor": 0.0})
     with pytest.raises(ValueError, match="rate"):
         SimParams.from_values({"rate": 1000.0, "timestep": 0.002})
-    stab = yaml.safe_load((REPO / "src/lipm_sim/config/stabilizer_in_sim.yaml").read_text())
-    assert stab["stabilizer"]["ros__parameters"] == STABILIZER_IN_SIM
 
 
 def test_four_simulated_steps_do_not_fall_and_land_where_planned() -> None:

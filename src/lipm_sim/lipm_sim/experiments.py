@@ -5,11 +5,8 @@
 - ``straight_walk``: n steps of a fixed stride (also up a ramp: walk plane slope = floor slope).
 - A push is a constant force on the base for ``PUSH_DURATION`` at mid-walk.
 
-The stabilizer runs with ``STABILIZER_IN_SIM`` (also ``config/stabilizer_in_sim.yaml``): its
-defaults with the ZMP feedback off. Its ZMP loop as designed reads every difference between
-the measured and the LIPM reference ZMP as a CoM error, including the systematic one of the
-multi-body dynamics; in the simulator that excites a growing sway and fells the paper walk
-(``sim_eval`` prints the row). "Feedback on" is therefore body-inclination control.
+The stabilizer runs with its defaults (``config/stabilizer.yaml``: body inclination and ZMP
+feedback), overridden by ``simulate``'s ``stabilizer`` values.
 """
 
 from __future__ import annotations
@@ -38,7 +35,6 @@ from .evaluation import WalkMetrics, evaluate
 from .params import SimParams
 from .simulation import Push
 
-STABILIZER_IN_SIM: dict[str, Any] = {"zmp_feedback_frequency": 0.0}
 PUSH_DURATION = 0.1  # [s]
 
 
@@ -71,10 +67,9 @@ def simulate(
     sim: Mapping[str, Any] | None = None,
 ) -> tuple[WalkLog, WalkMetrics]:
     """One closed-loop run and its metrics; a push (impulse [N s], world) at mid-walk."""
-    values = {**STABILIZER_IN_SIM, **(stabilizer or {})}
     loop = build_loop(
         walk.params,
-        StabilizerParams.from_values(values),
+        StabilizerParams.from_values(dict(stabilizer or {})),
         SimParams.from_values(dict(sim or {})),
         feedback,
     )

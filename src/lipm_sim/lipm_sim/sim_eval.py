@@ -3,7 +3,7 @@
     python -m lipm_sim.sim_eval [--quick]
 
 1. The paper's experiment with the stabilizer's feedback on and off (and, for the record, with
-   the stabilizer's default ZMP feedback on as well).
+   body-inclination control alone: what the ZMP feedback adds).
 2. A lateral push at mid-walk (8 steps of 0.15 m): the largest impulse survived on and off.
 3. A 5 degree ramp, 10 steps of 0.15 m up, on and off.
 """
@@ -12,8 +12,6 @@ from __future__ import annotations
 
 import argparse
 import math
-
-from lipm_stabilizer.params import SPECS as STABILIZER_SPECS
 
 from .evaluation import MARGIN, WalkMetrics
 from .experiments import (
@@ -25,7 +23,6 @@ from .experiments import (
 )
 
 PUSHES = [10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 80.0, 100.0]  # [N s]
-_DEFAULT_ZMP_GAIN = next(s.default for s in STABILIZER_SPECS if s.name == "zmp_feedback_frequency")
 
 
 def _mm(x: float) -> str:
@@ -75,8 +72,8 @@ def main(argv: list[str] | None = None) -> int:
         "feedback off": simulate(paper, False)[1],
     }
     if not args.quick:
-        columns[f"on + ZMP feedback {_DEFAULT_ZMP_GAIN} rad/s"] = simulate(
-            paper, True, stabilizer={"zmp_feedback_frequency": _DEFAULT_ZMP_GAIN}
+        columns["on, ZMP feedback off"] = simulate(
+            paper, True, stabilizer={"zmp_feedback_frequency": 0.0}
         )[1]
     print(table("The paper's experiment (19 steps of 0.8 s)", columns), "\n", flush=True)
     if args.quick:
