@@ -2,6 +2,9 @@
 
 Pattern time t (seconds since the generator started) becomes a stamp as
 ``origin_ns + round(t * 1e9)``: integer nanoseconds, so 200 Hz samples are exactly 5 ms apart.
+
+The 200 Hz path fills one message in place (``fill_walk_target``): building the nested
+geometry messages anew costs about ten times as much in rclpy as setting their fields.
 """
 
 from __future__ import annotations
@@ -26,45 +29,54 @@ def pattern_stamp(origin_ns: int, t: float) -> TimeMsg:
     return time_msg(origin_ns + round(t * 1e9))
 
 
-def point(v: Sequence[float]) -> Point:
-    return Point(x=float(v[0]), y=float(v[1]), z=float(v[2]))
+def _set_xyz(msg: Point | Vector3, v: Sequence[float]) -> None:
+    msg.x, msg.y, msg.z = float(v[0]), float(v[1]), float(v[2])
 
 
-def vector(v: Sequence[float]) -> Vector3:
-    return Vector3(x=float(v[0]), y=float(v[1]), z=float(v[2]))
-
-
-def quaternion(q: Sequence[float]) -> Quaternion:
+def _set_xyzw(msg: Quaternion, q: Sequence[float]) -> None:
     """A (x, y, z, w) quaternion."""
-    return Quaternion(x=float(q[0]), y=float(q[1]), z=float(q[2]), w=float(q[3]))
+    msg.x, msg.y, msg.z, msg.w = float(q[0]), float(q[1]), float(q[2]), float(q[3])
 
 
-def pose(foot: FootPose) -> Pose:
-    return Pose(position=point(foot.position), orientation=quaternion(foot.quaternion))
+def _set_pose(msg: Pose, foot: FootPose) -> None:
+    _set_xyz(msg.position, foot.position)
+    _set_xyzw(msg.orientation, foot.quaternion)
+
+
+def point(v: Sequence[float]) -> Point:
+    msg = Point()
+    _set_xyz(msg, v)
+    return msg
+
+
+def _fill_footstep(msg: FootstepMsg, f: Footstep, origin_ns: int) -> FootstepMsg:
+    msg.index, msg.side = f.index, f.side
+    _set_pose(msg.pose, f.pose)
+    msg.touchdown = pattern_stamp(origin_ns, f.touchdown)
+    return msg
 
 
 def footstep_msg(f: Footstep, origin_ns: int) -> FootstepMsg:
-    return FootstepMsg(
-        index=f.index,
-        side=f.side,
-        pose=pose(f.pose),
-        touchdown=pattern_stamp(origin_ns, f.touchdown),
-    )
+    return _fill_footstep(FootstepMsg(), f, origin_ns)
+
+
+def fill_walk_target(
+    msg: WalkTarget, header: Header, s: PatternSample, origin_ns: int
+) -> WalkTarget:
+    """Write one sample into ``msg`` (reused from tick to tick); ``header``: stamp and frame."""
+    msg.header = header
+    msg.step_index, msg.support, msg.phase = s.step_index, s.support, float(s.phase)
+    _set_xyz(msg.com, s.com)
+    _set_xyz(msg.com_velocity, s.com_velocity)
+    _set_xyz(msg.com_acceleration, s.com_acceleration)
+    _set_xyz(msg.zmp, s.zmp)
+    _set_pose(msg.left_foot, s.left_foot)
+    _set_pose(msg.right_foot, s.right_foot)
+    _set_xyzw(msg.base_orientation, s.base_orientation)
+    _fill_footstep(msg.next_footstep, s.next_footstep, origin_ns)
+    return msg
 
 
 def walk_target_msg(header: Header, s: PatternSample, origin_ns: int) -> WalkTarget:
-    """One sample as a WalkTarget; ``header`` carries its stamp and frame."""
-    return WalkTarget(
-        header=header,
-        step_index=s.step_index,
-        support=s.support,
-        phase=float(s.phase),
-        com=point(s.com),
-        com_velocity=vector(s.com_velocity),
-        com_acceleration=vector(s.com_acceleration),
-        zmp=point(s.zmp),
-        left_foot=pose(s.left_foot),
-        right_foot=pose(s.right_foot),
-        base_orientation=quaternion(s.base_orientation),
-        next_footstep=footstep_msg(s.next_footstep, origin_ns),
-    )
+    """One sample as a new WalkTarget."""
+    return fill_walk_target(WalkTarget(), header, s, origin_ns)

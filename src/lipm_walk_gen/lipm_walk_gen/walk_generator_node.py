@@ -29,7 +29,7 @@ from lipm_common.param_spec import Value
 from lipm_common.ros_params import ParameterBinding
 from lipm_common.tick_stats import TickStats
 from lipm_walk_gen.generator import WalkGenerator
-from lipm_walk_gen.messages import footstep_msg, pattern_stamp, point, walk_target_msg
+from lipm_walk_gen.messages import fill_walk_target, footstep_msg, pattern_stamp, point
 from lipm_walk_gen.params import SPECS, WalkParams
 from lipm_walk_gen.pattern import PatternSample
 from lipm_walk_gen.pattern import StepCommand as CoreCommand
@@ -38,6 +38,9 @@ NODE_NAME = "walk_generator"
 # Parameters a walking generator can take at once; the others change the pattern's timing or
 # geometry and are refused while walking (applied at rest, where the pattern restarts).
 LIVE_PARAMETERS = {"max_stride_x", "max_stride_y", "max_turn", "command_timeout"}
+# Landed footholds in each Footsteps message (and as markers): enough to see the recent walk
+# without rebuilding a long history once a step inside the 200 Hz loop.
+PUBLISHED_HISTORY = 8
 LEFT_COLOR = ColorRGBA(r=0.15, g=0.45, b=0.95, a=0.8)
 RIGHT_COLOR = ColorRGBA(r=0.95, g=0.35, b=0.15, a=0.8)
 
@@ -64,6 +67,8 @@ class WalkGeneratorNode(Node):
         self._last_command: Time | None = None
         self._timed_out = True
         self._footsteps_key: tuple | None = None
+        self._placed_msgs: dict[int, FootstepMsg] = {}  # by step index
+        self._target_msg = WalkTarget()  # filled in place every tick
         self.create_timer(1.0 / p.rate, self._on_tick)
         self.create_timer(1.0, self._publish_diagnostics)
         self.get_logger().info(
@@ -139,7 +144,8 @@ class WalkGeneratorNode(Node):
         sample = self._gen.sample(t)
         stamp = pattern_stamp(self._start.nanoseconds, k / rate)
         header = Header(stamp=stamp, frame_id=self._binding.params.frame_id)
-        self._pub_target.publish(walk_target_msg(header, sample, self._start.nanoseconds))
+        target = fill_walk_target(self._target_msg, header, sample, self._start.nanoseconds)
+        self._pub_target.publish(target)
         self._pub_com.publish(PointStamped(header=header, point=point(sample.com)))
         self._pub_zmp.publish(PointStamped(header=header, point=point(sample.zmp)))
         self._publish_footsteps(header, sample)
@@ -153,10 +159,18 @@ class WalkGeneratorNode(Node):
             return
         self._footsteps_key = key
         placed, planned = self._gen.footsteps()
+        origin = self._start.nanoseconds
+        # Landed footholds never change: convert each once, and publish a short history.
+        cache = self._placed_msgs
+        self._placed_msgs = {
+            f.index: cache.get(f.index) or footstep_msg(f, origin)
+            for f in placed[-PUBLISHED_HISTORY:]
+        }
+        placed_msgs = list(self._placed_msgs.values())
         msg = Footsteps(
             header=header,
-            placed=[footstep_msg(f, self._start.nanoseconds) for f in placed],
-            planned=[footstep_msg(f, self._start.nanoseconds) for f in planned],
+            placed=placed_msgs,
+            planned=[footstep_msg(f, origin) for f in planned],
         )
         self._pub_steps.publish(msg)
         self._pub_markers.publish(self._markers(header, msg))
