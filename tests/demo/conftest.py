@@ -11,7 +11,7 @@ sys.path.insert(0, str(Path(__file__).parent))
 
 from walk_bags import write_walk_bag
 
-from lipm_walk_gen.bag_io import WALK_TOPICS
+from lipm_walk_gen.bag_io import SIM_TOPICS, WALK_TOPICS
 
 
 @pytest.fixture(scope="package")
@@ -27,4 +27,12 @@ def contract_bag(tmp_path_factory: pytest.TempPathFactory) -> Path:
     ``ros2 bag record`` of them would hold."""
     path = tmp_path_factory.mktemp("bags") / "contract"
     write_walk_bag(path, {k: v for k, v in WALK_TOPICS.items() if k != "base_pose"})
+    return path
+
+
+@pytest.fixture(scope="package")
+def sim_bag(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The same walk as ``walk_demo --sim`` records it (stamps on a simulated clock)."""
+    path = tmp_path_factory.mktemp("bags") / "sim"
+    write_walk_bag(path, {**WALK_TOPICS, **SIM_TOPICS}, sim=True)
     return path

@@ -7,9 +7,9 @@ from pathlib import Path
 import numpy as np
 import yaml
 from rosbags.highlevel import AnyReader
-from walk_bags import ORIGIN_NS, RECEIVE_DELAY_NS, STEPS, STRIDES
+from walk_bags import COM_OFFSET, ORIGIN_NS, RECEIVE_DELAY_NS, STEPS, STRIDES
 
-from lipm_walk_gen.bag_io import WALK_TOPICS, bag_writer, read_bag, walk_since
+from lipm_walk_gen.bag_io import SIM_TOPICS, WALK_TOPICS, bag_writer, read_bag, walk_since
 from lipm_walk_gen.pattern import LEFT, RIGHT, SUPPORT_DOUBLE
 
 
@@ -69,3 +69,25 @@ def test_walk_since_crops_samples(walk_bag: Path):
     later = walk_since(walk, 1.0)
     assert later.t[0] >= 1.0 and len(later.t) == int(np.sum(walk.t >= 1.0))
     assert later.com.shape == (len(later.t), 3)
+
+
+def test_a_simulated_run_reads_on_its_own_clock(sim_bag: Path, walk_bag: Path):
+    bag, plain = read_bag(sim_bag), read_bag(walk_bag)
+    assert bag.sim_clock and not plain.sim_clock
+    assert bag.walk is not None and plain.walk is not None
+    # stamps from the first Joy's stamp, receive times from its arrival: the same time axis
+    assert np.allclose(bag.walk.t, plain.walk.t + 1e-3)
+    assert bag.walk_timing is not None and np.isclose(bag.walk_timing.receive[0], 0.0)
+    assert np.allclose([f.touchdown for f in bag.footholds],
+                       [f.touchdown + 1e-3 for f in plain.footholds])
+    for topic in SIM_TOPICS:
+        assert bag.counts[f"/{topic}"] == len(bag.walk.t), topic
+    assert bag.stabilizer_joints is bag.commanded and plain.stabilizer_joints is plain.joints
+    assert bag.joints is not None and bag.commanded is not None
+    assert bag.joints.names == bag.commanded.names[::-1]
+    # ground_truth/base_pose and base_pose are told apart; the robot stands on the first
+    assert bag.robot_base is bag.true_base and plain.robot_base is plain.base
+    assert bag.base is not None and bag.true_base is not None and bag.true_com is not None
+    assert np.allclose(bag.true_com.position - bag.walk.com, COM_OFFSET)
+    assert bag.measured_zmp is not None and bag.true_zmp is not None
+    assert plain.true_base is None and plain.measured_zmp is None and plain.commanded is None

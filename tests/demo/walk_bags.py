@@ -1,15 +1,20 @@
 """A short walk recorded into a rosbag2 bag as the demo's recorder would: the walk generator
 core sampled at 200 Hz, the stabilizer core solving each sample, messages serialised by rclpy
-and written with ``BagWriter`` (receive time = stamp + 1 ms)."""
+and written with ``BagWriter`` (receive time = stamp + 1 ms).
+
+With ``sim`` it is recorded as ``walk_demo --sim`` records: stamps on a simulated clock from 0
+(receive times still on the wall clock), the stabilizer's output on ``joint_command`` and a
+made-up simulation on ``SIM_TOPICS``: measured joints and ground-truth base as commanded, the
+ground-truth CoM ``COM_OFFSET`` off the reference, the measured ZMP ``ZMP_OFFSET`` off it."""
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from pathlib import Path
 
 import numpy as np
 from builtin_interfaces.msg import Time as TimeMsg
-from geometry_msgs.msg import Point, Pose, PoseStamped, Quaternion
+from geometry_msgs.msg import Point, PointStamped, Pose, PoseStamped, Quaternion
 from lipm_msgs.msg import Footsteps
 from lipm_msgs.msg import StepCommand as StepCommandMsg
 from rclpy.serialization import serialize_message
@@ -30,14 +35,19 @@ ORIGIN_NS = 1_700_000_000_000_000_000
 RECEIVE_DELAY_NS = 1_000_000
 STRIDES = (0.1, 0.2, 0.2)  # three forward steps, then the two of the stop
 STEPS = len(STRIDES) + scenarios.STOP_STEPS
+COM_OFFSET = np.array([0.002, 0.0, 0.0])  # [m] ground truth - reference, in the sim bag
+ZMP_OFFSET = np.array([0.0, 0.005, 0.0])  # [m] measured - reference, in the sim bag
 
 
 def _stamp_ns(stamp: TimeMsg) -> int:
     return stamp.sec * 1_000_000_000 + stamp.nanosec
 
 
-def write_walk_bag(path: Path, topics: Mapping[str, str] = WALK_TOPICS) -> None:
-    """Record the short walk's ``topics`` (a subset of ``WALK_TOPICS``) into ``path``."""
+def write_walk_bag(
+    path: Path, topics: Mapping[str, str] = WALK_TOPICS, sim: bool = False
+) -> None:
+    """Record the short walk's ``topics`` (a subset of ``WALK_TOPICS`` and ``SIM_TOPICS``) into
+    ``path``; ``sim``: as a simulated run (see the module's note)."""
     params = WalkParams.defaults()
     gen = WalkGenerator(params)
     stabilizer = Stabilizer(StabilizerParams.from_values({}))
@@ -50,15 +60,17 @@ def write_walk_bag(path: Path, topics: Mapping[str, str] = WALK_TOPICS) -> None:
     duration = scenarios.walk_duration(params, STEPS) + 0.5
     command = StepCommand(False)
     footsteps_key = None
+    stamp_origin = 0 if sim else ORIGIN_NS
     with bag_writer(path, topics) as bag:
 
         def put(topic: str, stamp_ns: int, msg: object) -> None:
             if topic in topics:
-                bag.write(topic, stamp_ns + RECEIVE_DELAY_NS, serialize_message(msg))
+                receive_ns = stamp_ns - stamp_origin + ORIGIN_NS + RECEIVE_DELAY_NS
+                bag.write(topic, receive_ns, serialize_message(msg))
 
         for k in range(round(duration * params.rate) + 1):
             t = k / params.rate
-            stamp = pattern_stamp(ORIGIN_NS, t)
+            stamp = pattern_stamp(stamp_origin, t)
             header = Header(stamp=stamp, frame_id="odom")
             if k % 4 == 0:  # Joy at 50 Hz: stick on stride_x as the command, walk button held
                 put("joy", _stamp_ns(stamp), Joy(header=header, axes=[0.0, command.stride_x * 4],
@@ -69,7 +81,7 @@ def write_walk_bag(path: Path, topics: Mapping[str, str] = WALK_TOPICS) -> None:
                 put("step_command", _stamp_ns(stamp), StepCommandMsg(
                     header=header, walk=command.walk, stride_x=command.stride_x))
             sample = gen.sample(t)
-            target = walk_target_msg(header, sample, ORIGIN_NS)
+            target = walk_target_msg(header, sample, stamp_origin)
             put("walk_target", _stamp_ns(stamp), target)
             nxt = sample.next_footstep  # published when the plan changes, as the node does
             key = (sample.step_index, nxt.index, tuple(nxt.pose.position))
@@ -78,14 +90,33 @@ def write_walk_bag(path: Path, topics: Mapping[str, str] = WALK_TOPICS) -> None:
                 placed, planned = gen.footsteps()
                 put("footsteps", _stamp_ns(stamp), Footsteps(
                     header=header,
-                    placed=[footstep_msg(f, ORIGIN_NS) for f in placed],
-                    planned=[footstep_msg(f, ORIGIN_NS) for f in planned],
+                    placed=[footstep_msg(f, stamp_origin) for f in placed],
+                    planned=[footstep_msg(f, stamp_origin) for f in planned],
                 ))
             out = stabilizer.update(target_from_msg(target))
-            put("joint_states", _stamp_ns(stamp), JointState(
-                header=header, name=out.joint_names, position=out.q.tolist(),
-                velocity=out.v.tolist(), effort=out.tau.tolist()))
+            joints = JointState(header=header, name=out.joint_names, position=out.q.tolist(),
+                                velocity=out.v.tolist(), effort=out.tau.tolist())
             p, q = np.asarray(out.base_position, float), np.asarray(out.base_orientation, float)
-            put("base_pose", _stamp_ns(stamp), PoseStamped(header=header, pose=Pose(
+            base = PoseStamped(header=header, pose=Pose(
                 position=Point(x=p[0], y=p[1], z=p[2]),
-                orientation=Quaternion(x=q[0], y=q[1], z=q[2], w=q[3]))))
+                orientation=Quaternion(x=q[0], y=q[1], z=q[2], w=q[3])))
+            put("joint_command" if sim else "joint_states", _stamp_ns(stamp), joints)
+            put("base_pose", _stamp_ns(stamp), base)
+            if sim:
+                _put_simulation(put, header, joints, base, sample.com, sample.zmp)
+
+
+def _put_simulation(put: Callable[[str, int, object], None], header: Header,
+                    joints: JointState, base: PoseStamped, com: np.ndarray, zmp: np.ndarray
+                    ) -> None:
+    """The simulator's and the stabilizer's measurements of a made-up simulation."""
+    stamp_ns = _stamp_ns(header.stamp)
+    # measured as commanded, in another joint order (the simulator's is not the stabilizer's)
+    put("joint_states", stamp_ns, JointState(
+        header=header, name=joints.name[::-1], position=joints.position[::-1],
+        velocity=joints.velocity[::-1], effort=joints.effort[::-1]))
+    put("ground_truth/base_pose", stamp_ns, base)
+    for topic, value in (("ground_truth/com", com + COM_OFFSET), ("measured_zmp", zmp + ZMP_OFFSET),
+                         ("ground_truth/zmp", zmp)):
+        put(topic, stamp_ns, PointStamped(header=header, point=Point(
+            x=float(value[0]), y=float(value[1]), z=float(value[2]))))

@@ -6,11 +6,16 @@ them) under their receive time, with the message definitions of a typestore that
 
 Reading: ``read_bag`` turns a bag into plain arrays: the ``walk_target`` samples as a
 ``WalkRecording`` plus the joint states, base poses, Joy input, step commands, footholds and
-diagnostics. It takes the types from the bag's own definitions (any bag ``ros2 bag record``
-wrote since Iron has them) and falls back to the typestore for bags without. Topics are matched
-by their last name component, so a namespaced recording reads too; a missing topic is empty.
-All times are seconds from the first Joy message's arrival: the start of the gamepad input (in a
-bag without Joy, from the first ``walk_target`` stamp); what was recorded before has t < 0.
+diagnostics, and those of a simulated run (``SIM_TOPICS``: the stabilizer's joint targets, its
+measured ZMP, the simulator's ground truth). It takes the types from the bag's own definitions
+(any bag ``ros2 bag record`` wrote since Iron has them) and falls back to the typestore for bags
+without. Topics are matched by their last name component (``ground_truth/...`` by the last
+two), so a namespaced recording reads too; a missing topic is empty.
+All times are seconds from the first Joy message: the start of the gamepad input (in a bag
+without Joy, from the first ``walk_target`` stamp); what was recorded before has t < 0. Receive
+times count from its arrival. Header stamps count from it too when they are on the receive
+clock; stamps more than ``OTHER_CLOCK`` away from their receive time are on another one (the
+simulator's ``/clock``, from 0), and then count from the first Joy's stamp (``sim_clock``).
 """
 
 from __future__ import annotations
@@ -42,6 +47,20 @@ WALK_TOPICS: dict[str, str] = {
     "base_pose": "geometry_msgs/msg/PoseStamped",
     "/diagnostics": "diagnostic_msgs/msg/DiagnosticArray",
 }
+
+#: What a run with the simulator adds: the stabilizer's joint targets (its ``joint_states``
+#: remapped; ``joint_states`` is then the simulator's measurement), its ZMP from the foot
+#: wrenches, and the simulator's ground truth.
+SIM_TOPICS: dict[str, str] = {
+    "joint_command": "sensor_msgs/msg/JointState",
+    "measured_zmp": "geometry_msgs/msg/PointStamped",
+    "ground_truth/base_pose": "geometry_msgs/msg/PoseStamped",
+    "ground_truth/com": "geometry_msgs/msg/PointStamped",
+    "ground_truth/zmp": "geometry_msgs/msg/PointStamped",
+}
+_ROLES = {**WALK_TOPICS, **SIM_TOPICS}
+#: Header stamps this far from their receive time are on another clock than the recorder's.
+OTHER_CLOCK = 3600.0  # [s]
 
 
 def msg_dir() -> Path:
@@ -125,6 +144,14 @@ class Timing:
         return Timing(self.receive[keep], self.stamp[keep])
 
 
+def matching_stamps(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Indices (ia, ib) of the samples of stamp arrays ``a`` and ``b`` [s] with the same
+    stamp (to the nanosecond), in stamp order."""
+    _, ia, ib = np.intersect1d(np.round(a * 1e9).astype(np.int64),
+                               np.round(b * 1e9).astype(np.int64), return_indices=True)
+    return ia, ib
+
+
 def walk_since(rec: WalkRecording, start: float) -> WalkRecording:
     """The samples stamped at or after ``start``."""
     keep = rec.t >= start
@@ -143,6 +170,12 @@ class BasePoses:
     timing: Timing
     position: np.ndarray  # (N, 3)
     quaternion: np.ndarray  # (N, 4) x, y, z, w
+
+
+@dataclass(frozen=True)
+class Points:
+    timing: Timing
+    position: np.ndarray  # (N, 3)
 
 
 @dataclass(frozen=True)
@@ -181,7 +214,7 @@ class WalkBag:
     """A recording as arrays; absent topics give ``None`` (or empty collections)."""
 
     path: Path
-    origin_ns: int  # the instant t = 0 of every time below (first Joy received)
+    origin_ns: int  # the instant t = 0 of the receive times below (first Joy received)
     counts: dict[str, int]  # messages per recorded topic (full names)
     walk: WalkRecording | None
     walk_timing: Timing | None
@@ -192,6 +225,23 @@ class WalkBag:
     commands: Commands | None
     footholds: tuple[Foothold, ...] = ()  # by index, every foothold any footsteps message held
     diagnostics: tuple[Diagnostic, ...] = field(default_factory=tuple)
+    sim_clock: bool = False  # stamps on another clock (simulated time), from the first Joy's
+    commanded: JointStates | None = None  # joint_command: the stabilizer's targets
+    measured_zmp: Points | None = None  # the stabilizer's, from the foot wrenches
+    true_base: BasePoses | None = None  # ground_truth/base_pose
+    true_com: Points | None = None  # ground_truth/com
+    true_zmp: Points | None = None  # ground_truth/zmp: contact centre of pressure
+
+    @property
+    def stabilizer_joints(self) -> JointStates | None:
+        """The stabilizer's joint targets: ``joint_command`` in a simulated run (where
+        ``joint_states`` is measured), else ``joint_states``."""
+        return self.commanded if self.commanded is not None else self.joints
+
+    @property
+    def robot_base(self) -> BasePoses | None:
+        """The base of the robot that moved: ground truth if simulated, else the IK's."""
+        return self.true_base if self.true_base is not None else self.base
 
 
 def _ns(stamp: Any) -> int:
@@ -207,9 +257,11 @@ def _xyzw(q: Any) -> tuple[float, float, float, float]:
 
 
 def _role(topic: str) -> str | None:
-    """Which of ``WALK_TOPICS`` a recorded topic is (its last component), if any."""
-    name = topic.rsplit("/", 1)[-1]
-    return "/diagnostics" if name == "diagnostics" else (name if name in WALK_TOPICS else None)
+    """Which of ``WALK_TOPICS`` or ``SIM_TOPICS`` a recorded topic is (its last component, the
+    last two under ``ground_truth``), if any."""
+    parts = topic.split("/")
+    name = "/".join(parts[-2:]) if parts[-2:-1] == ["ground_truth"] else parts[-1]
+    return "/diagnostics" if name == "diagnostics" else (name if name in _ROLES else None)
 
 
 def _messages(path: Path) -> tuple[dict[str, list[tuple[int, Any]]], dict[str, int]]:
@@ -225,6 +277,27 @@ def _messages(path: Path) -> tuple[dict[str, list[tuple[int, Any]]], dict[str, i
                 (receive_ns, reader.deserialize(raw, conn.msgtype))
             )
     return by_role, counts
+
+
+def _joints(rows: list[tuple[int, Any]], origin: _Origin) -> JointStates:
+    """The messages with the first one's joint names (in its order)."""
+    names = tuple(rows[0][1].name)
+    same = [(r, m) for r, m in rows if tuple(m.name) == names]
+    return JointStates(
+        _timing(same, origin), names, np.array([m.position for _, m in same], dtype=float)
+    )
+
+
+def _poses(rows: list[tuple[int, Any]], origin: _Origin) -> BasePoses:
+    return BasePoses(
+        _timing(rows, origin),
+        np.array([_xyz(m.pose.position) for _, m in rows]),
+        np.array([_xyzw(m.pose.orientation) for _, m in rows]),
+    )
+
+
+def _points(rows: list[tuple[int, Any]], origin: _Origin) -> Points:
+    return Points(_timing(rows, origin), np.array([_xyz(m.point) for _, m in rows]))
 
 
 def _walk(rows: list[tuple[int, Any]], origin: int) -> WalkRecording:
@@ -251,13 +324,20 @@ def _walk(rows: list[tuple[int, Any]], origin: int) -> WalkRecording:
     )
 
 
-def _timing(rows: list[tuple[int, Any]], origin: int) -> Timing:
+@dataclass(frozen=True)
+class _Origin:
+    receive: int  # [ns] t = 0 of receive times
+    stamp: int  # [ns] t = 0 of header stamps
+    other_clock: bool = False  # the stamps are on another clock than the receive times
+
+
+def _timing(rows: list[tuple[int, Any]], origin: _Origin) -> Timing:
     receive = np.array([r for r, _ in rows], dtype=np.int64)
     stamp = np.array([_ns(m.header.stamp) for _, m in rows], dtype=np.int64)
-    return Timing(receive=(receive - origin) * 1e-9, stamp=(stamp - origin) * 1e-9)
+    return Timing(receive=(receive - origin.receive) * 1e-9, stamp=(stamp - origin.stamp) * 1e-9)
 
 
-def _footholds(rows: list[tuple[int, Any]], origin: int) -> tuple[Foothold, ...]:
+def _footholds(rows: list[tuple[int, Any]], origin: _Origin) -> tuple[Foothold, ...]:
     found: dict[int, Foothold] = {}
     for receive_ns, msg in rows:
         for f in (*msg.placed, *msg.planned):
@@ -268,39 +348,38 @@ def _footholds(rows: list[tuple[int, Any]], origin: int) -> tuple[Foothold, ...]
                 side=int(f.side),
                 position=np.array(_xyz(f.pose.position)),
                 yaw=float(heading(np.array(_xyzw(f.pose.orientation)))),
-                touchdown=(_ns(f.touchdown) - origin) * 1e-9,
-                fixed_at=first.fixed_at if first else (receive_ns - origin) * 1e-9,
+                touchdown=(_ns(f.touchdown) - origin.stamp) * 1e-9,
+                fixed_at=first.fixed_at if first else (receive_ns - origin.receive) * 1e-9,
             )
     return tuple(found[k] for k in sorted(found))
 
 
-def read_bag(path: Path) -> WalkBag:
-    """Read a rosbag2 directory (or file) holding some or all of ``WALK_TOPICS``."""
-    by_role, counts = _messages(Path(path))
-    if "joy" in by_role:
-        origin = by_role["joy"][0][0]
-    elif "walk_target" in by_role:
-        origin = _ns(by_role["walk_target"][0][1].header.stamp)
-    else:
-        origin = min((rows[0][0] for rows in by_role.values()), default=0)
+def _origin(by_role: dict[str, list[tuple[int, Any]]]) -> _Origin:
+    """t = 0: the first Joy received (without Joy: the first walk_target's stamp); stamps on
+    another clock count from the stamp of that same message."""
+    for role in ("joy", "walk_target"):
+        if rows := by_role.get(role):
+            receive, msg = rows[0]
+            stamp = _ns(msg.header.stamp)
+            if abs(receive - stamp) > OTHER_CLOCK * 1e9:
+                return _Origin(receive, stamp, other_clock=True)
+            start = receive if role == "joy" else stamp
+            return _Origin(start, start)
+    first = min((rows[0][0] for rows in by_role.values()), default=0)
+    return _Origin(first, first)
 
-    walk = walk_timing = feet = joints = base = joy = commands = None
+
+def read_bag(path: Path) -> WalkBag:
+    """Read a rosbag2 directory (or file) holding some or all of ``WALK_TOPICS`` and
+    ``SIM_TOPICS``."""
+    by_role, counts = _messages(Path(path))
+    origin = _origin(by_role)
+
+    walk = walk_timing = feet = joy = commands = None
     if rows := by_role.get("walk_target"):
-        walk, walk_timing = _walk(rows, origin), _timing(rows, origin)
+        walk, walk_timing = _walk(rows, origin.stamp), _timing(rows, origin)
         feet = np.array([(_xyzw(m.left_foot.orientation), _xyzw(m.right_foot.orientation))
                          for _, m in rows])
-    if rows := by_role.get("joint_states"):
-        names = tuple(rows[0][1].name)
-        same = [(r, m) for r, m in rows if tuple(m.name) == names]
-        joints = JointStates(
-            _timing(same, origin), names, np.array([m.position for _, m in same], dtype=float)
-        )
-    if rows := by_role.get("base_pose"):
-        base = BasePoses(
-            _timing(rows, origin),
-            np.array([_xyz(m.pose.position) for _, m in rows]),
-            np.array([_xyzw(m.pose.orientation) for _, m in rows]),
-        )
     if rows := by_role.get("joy"):
         joy = JoyInput(
             _timing(rows, origin),
@@ -314,7 +393,7 @@ def read_bag(path: Path) -> WalkBag:
         )
     diagnostics = tuple(
         Diagnostic(
-            receive=(r - origin) * 1e-9,
+            receive=(r - origin.receive) * 1e-9,
             name=s.name,
             level=int.from_bytes(s.level) if isinstance(s.level, bytes) else int(s.level),
             values={kv.key: kv.value for kv in s.values},
@@ -322,17 +401,28 @@ def read_bag(path: Path) -> WalkBag:
         for r, m in by_role.get("/diagnostics", [])
         for s in m.status
     )
+
+    def read(role: str, convert: Any) -> Any:
+        rows = by_role.get(role)
+        return convert(rows, origin) if rows else None
+
     return WalkBag(
         path=Path(path),
-        origin_ns=origin,
+        origin_ns=origin.receive,
         counts=counts,
         walk=walk,
         walk_timing=walk_timing,
         foot_quaternions=feet,
-        joints=joints,
-        base=base,
+        joints=read("joint_states", _joints),
+        base=read("base_pose", _poses),
         joy=joy,
         commands=commands,
         footholds=_footholds(by_role.get("footsteps", []), origin),
         diagnostics=diagnostics,
+        sim_clock=origin.other_clock,
+        commanded=read("joint_command", _joints),
+        measured_zmp=read("measured_zmp", _points),
+        true_base=read("ground_truth/base_pose", _poses),
+        true_com=read("ground_truth/com", _points),
+        true_zmp=read("ground_truth/zmp", _points),
     )
