@@ -42,3 +42,12 @@ def test_a_bag_without_joint_states_gives_what_it_can(tmp_path: Path, capsys):
     assert "no joint_states" in capsys.readouterr().err
     text = (tmp_path / "out" / "summary.txt").read_text()
     assert "latency: needs joy and step_command" in text
+
+
+def test_a_simulated_run_draws_the_simulated_robot(sim_bag: Path, tmp_path: Path):
+    written = write_outputs(sim_bag, tmp_path, "test sim walk")
+    assert [p.name for p in written] == [*PICTURES, "summary.txt"]
+    text = (tmp_path / "summary.txt").read_text()
+    # the stabilizer's output, not the measured joints, against the targets
+    assert "IK residuals, FK of joint_command vs walk_target" in text
+    assert "base from base_pose" in text and "fell: no" in text

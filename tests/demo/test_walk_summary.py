@@ -6,12 +6,19 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from walk_bags import STEPS
+from walk_bags import COM_OFFSET, STEPS, ZMP_OFFSET
 
 from lipm_walk_gen.bag_io import Commands, Foothold, JoyInput, Timing, read_bag
 from lipm_walk_gen.pattern import LEFT, RIGHT
 from lipm_walk_gen.plot_walk import start_feet
-from lipm_walk_gen.walk_summary import format_summary, latencies, rate_stats, shape, steps
+from lipm_walk_gen.walk_summary import (
+    format_summary,
+    latencies,
+    rate_stats,
+    shape,
+    sim_figures,
+    steps,
+)
 
 
 def test_rate_stats_of_an_exact_clock_with_one_sample_missing():
@@ -66,3 +73,22 @@ def test_summary_of_a_recorded_walk(walk_bag: Path):
     assert "0 samples missing" in text
     assert "non-finite values: 0" in text
     assert "IK residuals: not computed" in text
+
+
+def test_figures_of_a_simulated_walk(sim_bag: Path, walk_bag: Path):
+    bag = read_bag(sim_bag)
+    fig = sim_figures(bag)
+    assert fig is not None and sim_figures(read_bag(walk_bag)) is None
+    assert not fig.fell and 0.95 < fig.min_base_height < 1.1  # the IK's base, half sitting
+    assert fig.com_error_rms == pytest.approx(np.linalg.norm(COM_OFFSET[:2]))
+    assert fig.com_error_max == pytest.approx(fig.com_error_rms)
+    assert fig.zmp_error_rms == pytest.approx(np.linalg.norm(ZMP_OFFSET[:2]))
+    assert fig.zmp_measured_share == 1.0 and fig.contact_zmp_error_rms == pytest.approx(0.0)
+    assert fig.real_time_factor == pytest.approx(1.0)
+    text = format_summary(bag, 200.0, None, start_feet(bag))
+    assert "fell: no (ground-truth base height min" in text
+    assert "CoM tracking error, ground_truth/com vs walk_target: rms 2.0 mm" in text
+    assert "measured_zmp (stabilizer, foot wrenches) vs walk_target: rms 5.0 mm (100 %" in text
+    assert "real-time factor: 1.000" in text
+    assert "joint_command: 1661 messages" in text and "stamps on the simulated clock" in text
+    assert f"steps taken: {STEPS}" in text and "non-finite values: 0" in text

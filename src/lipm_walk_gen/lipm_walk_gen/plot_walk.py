@@ -5,7 +5,10 @@
 Reads the bag with ``rosbags`` (no ROS needed; a bag of ``ros2 bag record`` too) and writes
 ``walk_topview.png`` (like the paper's Fig. 12), ``walk_timeseries.png`` (like Fig. 5),
 ``walk_robot.png`` (the robot's forward kinematics at several instants) and ``summary.txt``.
-A picture whose topics are missing is skipped with a note; the summary says what it lacks.
+A picture whose topics are missing is skipped with a note; the summary says what it lacks. A
+simulated run's bag (``walk_demo --sim``) adds the measured ZMP and the ground-truth CoM to the
+plots, draws the simulated robot (measured joints, ground-truth base) and its figures of merit
+to the summary.
 """
 
 from __future__ import annotations
@@ -16,10 +19,10 @@ from pathlib import Path
 
 import numpy as np
 
-from lipm_walk_gen.bag_io import Foothold, WalkBag, read_bag, walk_since
+from lipm_walk_gen.bag_io import Foothold, Points, WalkBag, matching_stamps, read_bag, walk_since
 from lipm_walk_gen.params import WalkParams
 from lipm_walk_gen.pattern import LEFT, RIGHT, SUPPORT_DOUBLE, SUPPORT_LEFT, SUPPORT_RIGHT
-from lipm_walk_gen.plotting import plot_time_series, plot_top_view
+from lipm_walk_gen.plotting import Trace, plot_time_series, plot_top_view
 from lipm_walk_gen.robot_figure import plot_robot_snapshots
 from lipm_walk_gen.robot_replay import (
     Residuals,
@@ -66,22 +69,34 @@ def snapshot_samples(support: np.ndarray, phase: np.ndarray, step_index: np.ndar
     return [int(mids[k]) for k in picks]
 
 
+def _trace(points: Points | None) -> Trace | None:
+    """A recorded point series from the first Joy message on (by stamp), for the plots."""
+    if points is None:
+        return None
+    keep = points.timing.stamp >= 0.0
+    return Trace(points.timing.stamp[keep], points.position[keep])
+
+
 def _robot_picture(bag: WalkBag, replay: RobotReplay, params: WalkParams, label: str, path: Path
                    ) -> None:
-    assert bag.walk is not None
+    assert bag.walk is not None and bag.joints is not None
     w = bag.walk
-    stamps, qs, from_sole = replay_configurations(bag, replay)
-    at = {round(t * 1e9): k for k, t in enumerate(stamps)}
-    chosen = [k for k in range(len(w.t)) if round(w.t[k] * 1e9) in at]
+    stamps, qs, from_sole = replay_configurations(bag, replay, bag.joints, bag.robot_base)
+    rows, chosen = matching_stamps(stamps, w.t)
     picks = snapshot_samples(w.support[chosen], w.phase[chosen], w.step_index[chosen], SNAPSHOTS)
+    snapshots = [replay.kinematics(qs[rows[p]]) for p in picks]
     samples = [chosen[p] for p in picks]
-    snapshots = [replay.kinematics(qs[at[round(w.t[k] * 1e9)]]) for k in samples]
     captions = [f"t = {w.t[k]:.1f} s, step {w.step_index[k] + 1}\n"
                 f"{SUPPORT_NAMES.get(int(w.support[k]), '?')}" for k in samples]
-    base = "base from the support sole" if from_sole else "base from base_pose"
+    if bag.true_base is not None:
+        what = ("the simulated robot from the measured joint_states (Pinocchio FK, "
+                "ground-truth base)")
+    else:
+        base = "base from the support sole" if from_sole else "base from base_pose"
+        what = f"the robot from joint_states (Pinocchio FK, {base})"
     fig = plot_robot_snapshots(
         snapshots, captions, foothold_rows(bag), params.foot_length, params.foot_width,
-        f"{label}: the robot from joint_states (Pinocchio FK, {base}) on its footholds",
+        f"{label}: {what} on its footholds",
     )
     fig.savefig(path, dpi=DPI)
 
@@ -107,24 +122,29 @@ def write_outputs(
     if bag.walk is not None:
         steps = int(bag.walk.step_index.max())
         walk = walk_since(bag.walk, 0.0)  # from the first Joy message on
+        measured = {"measured_zmp": _trace(bag.measured_zmp), "true_com": _trace(bag.true_com)}
+        extra = " measured ZMP, ground-truth CoM," if bag.true_com is not None else ""
         top = plot_top_view(
             walk, foothold_rows(bag), params.foot_length, params.foot_width,
-            f"{label}: CoM, ZMP reference and footholds from above (like Fig. 12), {steps} "
-            "steps\nsoles numbered 0-1 at the start, then in step order",
+            f"{label}: CoM, ZMP reference,{extra} footholds from above (like Fig. 12), {steps} "
+            "steps\nsoles numbered 0-1 at the start, then in step order", **measured,
         )
         top.savefig(output / "walk_topview.png", dpi=DPI)
         series = plot_time_series(
-            walk, f"{label}: CoM and ZMP in odom (like Fig. 5), time from the first Joy message"
+            walk, f"{label}: CoM and ZMP in odom (like Fig. 5), time from the first Joy message",
+            **measured,
         )
         series.savefig(output / "walk_timeseries.png", dpi=DPI)
         written += [output / "walk_topview.png", output / "walk_timeseries.png"]
     else:
         note("no walk_target in the bag: no top view, time series or robot picture")
     residuals: Residuals | None = None
-    if bag.walk is not None and bag.joints is not None:
-        replay = RobotReplay(load(robot, urdf, srdf), bag.joints.names)
-        residuals = ik_residuals(bag, replay)
-        _robot_picture(bag, replay, params, label, output / "walk_robot.png")
+    commanded = bag.stabilizer_joints
+    if bag.walk is not None and bag.joints is not None and commanded is not None:
+        model = load(robot, urdf, srdf)
+        residuals = ik_residuals(bag, RobotReplay(model, commanded.names))
+        _robot_picture(bag, RobotReplay(model, bag.joints.names), params, label,
+                       output / "walk_robot.png")
         written.append(output / "walk_robot.png")
     elif bag.walk is not None:
         note("no joint_states in the bag: no robot picture, no IK residuals")

@@ -3,7 +3,9 @@ their forward kinematics (Pinocchio) for drawing it and for checking the IK agai
 
 The floating base comes from the recorded ``base_pose``; a recording without it (``ros2 bag
 record`` of the contract's topics only) gets it from the support sole instead: the base that
-puts that sole's forward kinematics on its ``walk_target`` pose.
+puts that sole's forward kinematics on its ``walk_target`` pose. The IK residuals are those of
+the stabilizer's output (``joint_command`` in a simulated run); a simulated robot is drawn from
+the measured ``joint_states`` on the ground-truth base.
 """
 
 from __future__ import annotations
@@ -15,7 +17,7 @@ import numpy as np
 import pinocchio as pin
 
 from lipm_stabilizer.robot_model import RobotModel, load_robot, resolve_robot_files
-from lipm_walk_gen.bag_io import WalkBag
+from lipm_walk_gen.bag_io import BasePoses, JointStates, WalkBag, matching_stamps
 from lipm_walk_gen.pattern import SUPPORT_RIGHT
 
 BODY, LEFT_LIMB, RIGHT_LIMB = 0, 1, 2
@@ -49,6 +51,7 @@ class Residuals:
     foot_orientation: np.ndarray
     com: np.ndarray
     base_from_sole: bool  # True: the support sole's residual is zero by construction
+    joints_topic: str  # where the stabilizer's joint targets were recorded
 
 
 def _limb(name: str) -> int:
@@ -119,45 +122,39 @@ class RobotReplay:
         )
 
 
-def replay_configurations(bag: WalkBag, replay: RobotReplay) -> tuple[np.ndarray, np.ndarray,
-                                                                       bool]:
-    """(stamps (M,), configurations (M, nq), base_from_sole) of the joint states whose stamp has
-    a walk_target (and a base_pose, when recorded)."""
-    assert bag.joints is not None and bag.walk is not None and bag.foot_quaternions is not None
-    targets = {round(t * 1e9): k for k, t in enumerate(bag.walk.t)}
-    bases = ({round(t * 1e9): k for k, t in enumerate(bag.base.timing.stamp)}
-             if bag.base is not None else {})
-    stamps, qs = [], []
+def replay_configurations(
+    bag: WalkBag, replay: RobotReplay, joints: JointStates, base: BasePoses | None
+) -> tuple[np.ndarray, np.ndarray, bool]:
+    """(stamps (M,), configurations (M, nq), base_from_sole) of the ``joints`` whose stamp has
+    a walk_target (and a ``base`` pose, when given: else the base is put on the support sole)."""
+    assert bag.walk is not None and bag.foot_quaternions is not None
     walk = bag.walk
-    for row, t in enumerate(bag.joints.timing.stamp):
-        key = round(t * 1e9)
-        k = targets.get(key)
-        if k is None:
-            continue
-        joints = bag.joints.position[row]
-        if bag.base is not None:
-            b = bases.get(key)
-            if b is None:
-                continue
-            q = replay.configuration(joints, bag.base.position[b], bag.base.quaternion[b])
-        else:
+    rows, ks = matching_stamps(joints.timing.stamp, walk.t)
+    if base is not None:
+        keep, bases = matching_stamps(joints.timing.stamp[rows], base.timing.stamp)
+        rows, ks = rows[keep], ks[keep]
+        qs = [replay.configuration(joints.position[r], base.position[b], base.quaternion[b])
+              for r, b in zip(rows, bases, strict=True)]
+    else:
+        qs = []
+        for r, k in zip(rows, ks, strict=True):
             right = walk.support[k] == SUPPORT_RIGHT
             foot = walk.right if right else walk.left
-            q = replay.base_on_sole(joints, right, foot[k], bag.foot_quaternions[k, int(right)])
-        stamps.append(t)
-        qs.append(q)
-    return np.array(stamps), np.array(qs).reshape(len(qs), -1), bag.base is None
+            qs.append(replay.base_on_sole(joints.position[r], right, foot[k],
+                                          bag.foot_quaternions[k, int(right)]))
+    return joints.timing.stamp[rows], np.array(qs).reshape(len(qs), -1), base is None
 
 
 def ik_residuals(bag: WalkBag, replay: RobotReplay) -> Residuals:
-    """Forward kinematics of every recorded configuration against its walk_target."""
+    """Forward kinematics of every configuration the stabilizer commanded (its joint targets
+    and base_pose) against its walk_target."""
     assert bag.walk is not None and bag.foot_quaternions is not None
+    joints = bag.stabilizer_joints
+    assert joints is not None
     walk, feet = bag.walk, bag.foot_quaternions
-    targets = {round(t * 1e9): k for k, t in enumerate(walk.t)}
-    stamps, qs, from_sole = replay_configurations(bag, replay)
+    stamps, qs, from_sole = replay_configurations(bag, replay, joints, bag.base)
     foot_p, foot_r, com = [], [], []
-    for t, q in zip(stamps, qs, strict=True):
-        k = targets[round(t * 1e9)]
+    for k, q in zip(matching_stamps(stamps, walk.t)[1], qs, strict=True):
         kin = replay.kinematics(q)
         errors_p, errors_r = [], []
         for sole, pos, quat in ((kin.left_sole, walk.left[k], feet[k, 0]),
@@ -168,4 +165,5 @@ def ik_residuals(bag: WalkBag, replay: RobotReplay) -> Residuals:
         foot_p.append(max(errors_p))
         foot_r.append(max(errors_r))
         com.append(np.linalg.norm(kin.com - walk.com[k]))
-    return Residuals(stamps, np.array(foot_p), np.array(foot_r), np.array(com), from_sole)
+    return Residuals(stamps, np.array(foot_p), np.array(foot_r), np.array(com), from_sole,
+                     "joint_command" if bag.commanded is not None else "joint_states")

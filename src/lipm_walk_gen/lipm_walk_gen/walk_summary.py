@@ -6,6 +6,9 @@
 - the latency from a Joy change to the changed StepCommand and to the next foothold fixed
   after it (a command applies to the next foothold not yet fixed, so the second one includes
   the wait for the next touch-down: up to one step period);
+- a simulated run (``walk_demo --sim``): fell or not (the ground-truth base height), the CoM
+  tracking error (ground truth vs walk_target) and the ZMP error (the stabilizer's measured ZMP
+  vs the reference), the real-time factor achieved;
 - ``format_summary``: all of it as the text of ``summary.txt``.
 """
 
@@ -15,12 +18,23 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lipm_walk_gen.bag_io import Commands, Foothold, JoyInput, Timing, WalkBag
+from lipm_walk_gen.bag_io import (
+    Commands,
+    Foothold,
+    JoyInput,
+    Points,
+    Timing,
+    WalkBag,
+    matching_stamps,
+    walk_since,
+)
 from lipm_walk_gen.pattern import LEFT, SUPPORT_DOUBLE
 from lipm_walk_gen.robot_replay import Residuals
 
 TURN_EPS = 0.05  # [rad] a step turning less than this is straight
 STRIDE_EPS = 0.02  # [m] a straight step advancing less than this is in place
+FALL_HEIGHT = 0.8  # [m] base height under which the robot has fallen (issue 7; the simulator's
+# fall_height default)
 
 
 @dataclass(frozen=True)
@@ -140,8 +154,15 @@ def non_finite(bag: WalkBag) -> dict[str, int]:
             arrays[f"walk_target.{name}"] = getattr(w, name)
     if bag.joints is not None:
         arrays["joint_states.position"] = bag.joints.position
-    if bag.base is not None:
-        arrays["base_pose"] = np.hstack([bag.base.position, bag.base.quaternion])
+    if bag.commanded is not None:
+        arrays["joint_command.position"] = bag.commanded.position
+    for name, poses in (("base_pose", bag.base), ("ground_truth/base_pose", bag.true_base)):
+        if poses is not None:
+            arrays[name] = np.hstack([poses.position, poses.quaternion])
+    for name, points in (("measured_zmp", bag.measured_zmp), ("ground_truth/com", bag.true_com),
+                         ("ground_truth/zmp", bag.true_zmp)):
+        if points is not None:
+            arrays[name] = points.position
     if bag.commands is not None:
         arrays["step_command"] = bag.commands.values
     return {name: int(np.size(a) - np.count_nonzero(np.isfinite(a))) for name, a in
@@ -171,14 +192,91 @@ def walk_interval(bag: WalkBag) -> tuple[float, float] | None:
     return float(bag.walk.t[moving[0]]), float(bag.walk.t[moving[-1]])
 
 
-def _stats_lines(name: str, s: RateStats, nominal: float) -> list[str]:
+@dataclass(frozen=True)
+class SimFigures:
+    """A simulated walk from the first Joy message on; errors horizontal, matched by stamp."""
+
+    min_base_height: float  # [m] ground-truth base z (the demo's floor is z = 0)
+    com_error_rms: float  # [m] ground-truth CoM - walk_target CoM
+    com_error_max: float  # [m]
+    zmp_error_rms: float | None  # [m] measured ZMP (stabilizer) - walk_target ZMP
+    zmp_measured_share: float  # share of walk_target samples with a measured ZMP
+    contact_zmp_error_rms: float | None  # [m] ground-truth contact ZMP - walk_target ZMP
+    real_time_factor: float  # simulated seconds per wall-clock second (joint_states)
+
+    @property
+    def fell(self) -> bool:
+        return self.min_base_height < FALL_HEIGHT
+
+
+def _horizontal_errors(points: Points | None, reference: np.ndarray, t: np.ndarray
+                       ) -> np.ndarray | None:
+    """|points - reference| in x, y at the stamps both have (None without points)."""
+    if points is None:
+        return None
+    ia, ib = matching_stamps(points.timing.stamp, t)
+    return np.linalg.norm(points.position[ia, :2] - reference[ib, :2], axis=1)
+
+
+def _rms(errors: np.ndarray | None) -> float | None:
+    return float(np.sqrt(np.mean(errors**2))) if errors is not None and errors.size else None
+
+
+def sim_figures(bag: WalkBag) -> SimFigures | None:
+    """The figures of a simulated run (None for a bag without the simulator's ground truth)."""
+    if bag.walk is None or bag.true_base is None or bag.true_com is None:
+        return None
+    walk = walk_since(bag.walk, 0.0)
+    base = bag.true_base.position[bag.true_base.timing.stamp >= 0.0]
+    com = _horizontal_errors(bag.true_com, walk.com, walk.t)
+    zmp = _horizontal_errors(bag.measured_zmp, walk.zmp, walk.t)
+    rtf = float("nan")
+    if bag.joints is not None and len(timing := bag.joints.timing.since(0.0)) >= 2:
+        span = timing.receive[-1] - timing.receive[0]
+        rtf = float((timing.stamp[-1] - timing.stamp[0]) / span)
+    assert com is not None
+    nan = float("nan")
+    com_rms = _rms(com)
+    return SimFigures(
+        min_base_height=float(base[:, 2].min()) if base.size else nan,
+        com_error_rms=com_rms if com_rms is not None else nan,
+        com_error_max=float(com.max()) if com.size else nan,
+        zmp_error_rms=_rms(zmp),
+        zmp_measured_share=(zmp.size / len(walk.t)) if zmp is not None and len(walk.t) else 0.0,
+        contact_zmp_error_rms=_rms(_horizontal_errors(bag.true_zmp, walk.zmp, walk.t)),
+        real_time_factor=rtf,
+    )
+
+
+def _sim_lines(fig: SimFigures) -> list[str]:
+    def mm(value: float | None) -> str:
+        return "not recorded" if value is None else f"{1e3 * value:.1f} mm"
+
+    return [
+        "simulation (MuJoCo, from the first Joy message on; errors horizontal, by stamp):",
+        f"    fell: {'YES' if fig.fell else 'no'} (ground-truth base height min "
+        f"{fig.min_base_height:.3f} m; fallen below {FALL_HEIGHT:g} m)",
+        f"    CoM tracking error, ground_truth/com vs walk_target: rms {mm(fig.com_error_rms)}, "
+        f"max {mm(fig.com_error_max)}",
+        f"    ZMP error, measured_zmp (stabilizer, foot wrenches) vs walk_target: rms "
+        f"{mm(fig.zmp_error_rms)} ({100 * fig.zmp_measured_share:.0f} % of the samples "
+        "measured)",
+        f"    ZMP error, ground_truth/zmp (contact) vs walk_target: rms "
+        f"{mm(fig.contact_zmp_error_rms)}",
+        f"    real-time factor: {fig.real_time_factor:.3f} simulated s per wall-clock s "
+        "(joint_states stamps vs receive times)",
+    ]
+
+
+def _stats_lines(name: str, s: RateStats, nominal: float, sim_clock: bool) -> list[str]:
+    delay = ("receive - stamp not compared (stamps on the simulated clock)" if sim_clock else
+             f"receive - stamp {s.delay_ms_p50:.2f} ms median, {s.delay_ms_p99:.2f} ms p99")
     return [
         f"{name}: {s.count} messages; rate {s.receive_rate:.2f} Hz by receive time "
         f"({round(100 * (s.receive_rate / nominal - 1), 2) + 0.0:+.2f} % of {nominal:g} Hz), "
         f"{s.stamp_rate:.2f} Hz by stamp, {s.missing} samples missing from the stamp grid",
         f"    receive interval jitter {s.jitter_ms:.3f} ms std, p99 |dt - {1e3 / nominal:g} ms| "
-        f"{s.jitter_p99_ms:.3f} ms, longest gap {s.max_gap_ms:.1f} ms; receive - stamp "
-        f"{s.delay_ms_p50:.2f} ms median, {s.delay_ms_p99:.2f} ms p99",
+        f"{s.jitter_p99_ms:.3f} ms, longest gap {s.max_gap_ms:.1f} ms; {delay}",
     ]
 
 
@@ -217,19 +315,23 @@ def format_summary(
                   f"{s.stride:+.3f} m  turn {s.turn:+.3f} rad  {s.kind}" for s in walk_steps]
     window = "from the first Joy message on" if bag.joy is not None else "whole recording"
     lines.append(f"rates and jitter ({window}):")
-    for name, timing in (("walk_target", bag.walk_timing),
-                         ("joint_states", bag.joints.timing if bag.joints else None)):
+    timed = [("walk_target", bag.walk_timing),
+             ("joint_states", bag.joints.timing if bag.joints else None)]
+    if bag.commanded is not None:
+        timed.append(("joint_command", bag.commanded.timing))
+    for name, timing in timed:
         if timing is not None and len(timing.since(0.0)) >= 2:
             lines += _stats_lines(name, rate_stats(timing.since(0.0), nominal_rate),
-                                  nominal_rate)
+                                  nominal_rate, bag.sim_clock)
         else:
             lines.append(f"{name}: not recorded")
     if residuals is not None and residuals.stamp.size:
         base = ("base from the support sole (no base_pose recorded): that sole's residual is 0 "
                 "by construction" if residuals.base_from_sole else "base from base_pose")
         lines.append(
-            f"IK residuals, FK of joint_states vs walk_target over {residuals.stamp.size} "
-            f"samples ({base}): soles max {1e3 * residuals.foot_position.max():.4f} mm, "
+            f"IK residuals, FK of {residuals.joints_topic} vs walk_target over "
+            f"{residuals.stamp.size} samples ({base}): soles max "
+            f"{1e3 * residuals.foot_position.max():.4f} mm, "
             f"{residuals.foot_orientation.max():.2e} rad; CoM max "
             f"{1e3 * residuals.com.max():.4f} mm"
         )
@@ -247,6 +349,8 @@ def format_summary(
                      f"touch-down, up to one step period): {_ms(lat.joy_to_foothold)}")
     else:
         lines.append("latency: needs joy and step_command")
+    if (sim := sim_figures(bag)) is not None:
+        lines += _sim_lines(sim)
     bad = non_finite(bag)
     lines.append(f"non-finite values: {sum(bad.values())}"
                  + ("" if not any(bad.values()) else " (" + ", ".join(
