@@ -5,6 +5,9 @@ IN_ENV := source scripts/env.sh &&
 PYTEST_ARGS ?=
 # make demo SCENARIO=circle (a name in lipm_teleop's config/scenarios) or SCENARIO=path/to.yaml
 SCENARIO ?= paper_experiment
+# make demo SIM=1: the same walk on the MuJoCo simulation (lipm_sim) at RTF x real time.
+SIM ?= 0
+RTF ?= 1.0
 
 .PHONY: setup build test lint bench sim-eval demo clean
 
@@ -23,9 +26,11 @@ lint: setup
 bench: setup
 	@$(IN_ENV) python bench/run_benches.py
 
-# The paper's gamepad walk through the whole ROS graph: bag, pictures and summary in demo_output/.
+# The paper's gamepad walk through the whole ROS graph: bag, pictures and summary in demo_output/
+# (SIM=1: with the simulator in the loop, in demo_output/sim/).
 demo: setup
-	@$(IN_ENV) walk_demo --scenario "$(SCENARIO)" --output demo_output
+	@$(IN_ENV) walk_demo --scenario "$(SCENARIO)" $(if $(filter 1,$(SIM)),--sim \
+		--real-time-factor "$(RTF)" --output demo_output/sim,--output demo_output)
 
 # The simulated experiments of issue 7 (MuJoCo): paper walk, push, ramp; feedback on and off.
 sim-eval: setup

@@ -7,7 +7,12 @@ scenario. When the gamepad has played it (it exits), every started process is st
 Ctrl-C, SIGTERM or a failure: SIGINT to each process group, SIGKILL after a grace period) and
 ``plot_walk`` draws the bag into the output directory.
 
-    walk_demo [--scenario paper_experiment|circle|FILE] [--output demo_output]
+With ``--sim`` the MuJoCo ``simulator`` closes the loop (``demo_graph``: the stabilizer's
+targets go to its servo as ``joint_command``, the nodes run on its ``/clock``), the bag adds
+``SIM_TOPICS`` (the stabilizer's targets and measured ZMP, the ground truth) and the gamepad
+waits until the simulated robot has taken up the stabilizer's posture (``SIM_SETTLE``).
+
+    walk_demo [--scenario paper_experiment|circle|FILE] [--output demo_output] [--sim]
 """
 
 from __future__ import annotations
@@ -28,7 +33,7 @@ from typing import TextIO
 
 import rclpy
 from rclpy.context import Context
-from rclpy.executors import SingleThreadedExecutor
+from rclpy.experimental import EventsExecutor
 from rclpy.qos import QoSProfile
 from rclpy.serialization import deserialize_message
 from rclpy.signals import SignalHandlerOptions
@@ -37,7 +42,7 @@ from lipm_teleop.params import DEFAULT_PROFILE
 from lipm_teleop.scenario import ScenarioError, load_scenario
 from lipm_teleop.virtual_gamepad import DEFAULT_SCENARIO, scenario_path
 from lipm_walk_gen import plot_walk
-from lipm_walk_gen.bag_io import WALK_TOPICS, BagWriter, bag_writer
+from lipm_walk_gen.bag_io import SIM_TOPICS, WALK_TOPICS, BagWriter, bag_writer
 from lipm_walk_gen.demo_graph import NodeSpec, domain_id, virtual_gamepad, walk_nodes
 
 BAG_NAME = "walk_demo_bag"
@@ -45,6 +50,10 @@ READY_TIMEOUT = 60.0  # [s] for the nodes to come up (the stabilizer loads the r
 STOP_GRACE = 5.0  # [s] between SIGINT and SIGKILL
 GAMEPAD_SLACK = 30.0  # [s] beyond the scenario's duration before the run counts as hung
 PROGRESS_PERIOD = 1.0  # [s]
+# [s] of stabilizer output before the gamepad plays, with the simulator: the simulated servo
+# blends from the posture it holds to the commanded one over its start_blend_time (1 s).
+SIM_SETTLE = 2.0
+TARGET_RATE = 200.0  # [Hz] of the stabilizer's output (one per walk_target)
 
 
 class DemoError(RuntimeError):
@@ -115,16 +124,25 @@ def _message_class(msgtype: str) -> type:
 
 
 class Recorder:
-    """Raw subscriptions to ``WALK_TOPICS``: each message goes into the bag as received."""
+    """Raw subscriptions to the writer's topics: each message goes into the bag as received.
 
-    def __init__(self, context: Context, writer: BagWriter) -> None:
+    The graph is ready once ``min_outputs`` stabilizer outputs (on ``output``: ``joint_states``,
+    or ``joint_command`` with the simulator) are recorded."""
+
+    def __init__(
+        self, context: Context, writer: BagWriter, topics: dict[str, str], output: str,
+        min_outputs: int,
+    ) -> None:
         self.node = rclpy.create_node("walk_demo_recorder", context=context)
-        self.executor = SingleThreadedExecutor(context=context)
+        self.executor = EventsExecutor(context=context)
         self.executor.add_node(self.node)
         self._writer = writer
+        self._output, self._min_outputs = output, min_outputs
         self.last_target: bytes | None = None
+        self._joys: list[bytes] = []  # the first and the latest Joy
         self._walk_target = _message_class(WALK_TOPICS["walk_target"])
-        for topic, msgtype in WALK_TOPICS.items():
+        self._joy = _message_class(WALK_TOPICS["joy"])
+        for topic, msgtype in topics.items():
             self.node.create_subscription(
                 _message_class(msgtype), topic, partial(self._on_message, topic),
                 QoSProfile(depth=1000), raw=True,
@@ -134,15 +152,17 @@ class Recorder:
         self._writer.write(topic, time.time_ns(), data)
         if topic == "walk_target":
             self.last_target = data
+        elif topic == "joy":
+            self._joys[1:] = [data]
 
     def spin_once(self) -> None:
         self.executor.spin_once(timeout_sec=0.02)
 
     def graph_ready(self, node_names: set[str]) -> bool:
-        """The nodes are up and the stabilizer has solved its first target."""
-        return self._writer.counts["joint_states"] > 0 and node_names <= set(
+        """The nodes are up and the stabilizer has solved its first targets."""
+        return self._writer.counts[self._output] >= self._min_outputs and node_names <= set(
             self.node.get_node_names()) and all(
-            self.node.count_publishers(t) > 0 for t in ("walk_target", "joint_states",
+            self.node.count_publishers(t) > 0 for t in ("walk_target", self._output,
                                                         "step_command")
         )
 
@@ -150,6 +170,14 @@ class Recorder:
         if self.last_target is None:
             return 0
         return int(deserialize_message(self.last_target, self._walk_target).step_index)
+
+    def scenario_time(self) -> float:
+        """[s] played so far, by the Joy stamps (on the gamepad's clock, simulated or not)."""
+        if not self._joys:
+            return 0.0
+        first, last = (deserialize_message(d, self._joy).header.stamp for d in
+                       (self._joys[0], self._joys[-1]))
+        return (last.sec - first.sec) + (last.nanosec - first.nanosec) * 1e-9
 
     def close(self) -> None:
         self.executor.shutdown()
@@ -162,8 +190,7 @@ class Progress:
     def __init__(self, out: TextIO, duration: float) -> None:
         self._out, self._duration = out, duration
         self._tty = out.isatty()
-        self._started = time.monotonic()
-        self._next = self._started
+        self._next = time.monotonic()
         self._lines = 0
 
     def update(self, writer: BagWriter, recorder: Recorder, force: bool = False) -> None:
@@ -174,7 +201,7 @@ class Progress:
         self._lines += 1
         c = writer.counts
         line = (
-            f"[walk_demo] scenario {min(now - self._started, self._duration):5.1f} / "
+            f"[walk_demo] scenario {recorder.scenario_time():5.1f} / "
             f"{self._duration:g} s  steps {recorder.step_index():2d}  recorded walk_target "
             f"{c['walk_target']}, "
             f"joint_states {c['joint_states']}, joy {c['joy']}"
@@ -195,8 +222,12 @@ def _wait_for_graph(recorder: Recorder, processes: Processes, names: set[str]) -
         recorder.spin_once()
 
 
-def record(scenario: Path, duration: float, bag: Path, profile: str, domain: int) -> None:
-    """Run the graph with the scenario and record it into ``bag``; stop everything after."""
+def record(
+    scenario: Path, duration: float, bag: Path, profile: str, domain: int, sim: bool = False,
+    real_time_factor: float = 1.0,
+) -> None:
+    """Run the graph (with the simulator at ``real_time_factor`` if ``sim``) with the scenario
+    and record it into ``bag``; stop everything after."""
     env = {**os.environ, "ROS_DOMAIN_ID": str(domain), "ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST"}
     os.environ.update(env)  # this process's recorder joins the same domain
     log_dir = bag.parent / "logs"
@@ -205,22 +236,27 @@ def record(scenario: Path, duration: float, bag: Path, profile: str, domain: int
     context = Context()
     rclpy.init(context=context, signal_handler_options=SignalHandlerOptions.NO)
     try:
-        with bag_writer(bag, WALK_TOPICS) as writer:
-            recorder = Recorder(context, writer)
+        topics = {**WALK_TOPICS, **SIM_TOPICS} if sim else WALK_TOPICS
+        with bag_writer(bag, topics) as writer:
+            output, settle = ("joint_command", round(SIM_SETTLE * TARGET_RATE)) if sim else (
+                "joint_states", 1)
+            recorder = Recorder(context, writer, topics, output, settle)
             try:
-                nodes = walk_nodes(profile)
+                nodes = walk_nodes(profile, sim, real_time_factor)
                 for spec in nodes:
                     processes.start(spec)
                 _wait_for_graph(recorder, processes, {spec.executable for spec in nodes})
                 print(f"[walk_demo] nodes up (ROS_DOMAIN_ID={domain}); playing {scenario}")
                 # Teleop and the recorder: the bag holds the scenario's Joy from its start.
-                gamepad = processes.start(virtual_gamepad(scenario, profile, min_subscribers=2))
+                gamepad = processes.start(
+                    virtual_gamepad(scenario, profile, min_subscribers=2, sim=sim))
                 progress = Progress(sys.stdout, duration)
-                deadline = time.monotonic() + duration + GAMEPAD_SLACK
+                deadline = time.monotonic() + duration / real_time_factor + GAMEPAD_SLACK
                 while gamepad.popen.poll() is None:
                     processes.check_alive(except_for=gamepad)
                     if time.monotonic() > deadline:
-                        raise DemoError(f"virtual_gamepad still running after {duration:g} s")
+                        raise DemoError(f"virtual_gamepad still running after "
+                                        f"{duration / real_time_factor:g} s")
                     recorder.spin_once()
                     progress.update(writer, recorder)
                 progress.update(writer, recorder, force=True)
@@ -249,13 +285,22 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument("--profile", default=DEFAULT_PROFILE,
                         help="gamepad profile of teleop and the virtual gamepad "
                         "(default: %(default)s)")
+    parser.add_argument("--sim", action="store_true",
+                        help="walk the MuJoCo simulation of the robot (lipm_sim's simulator) "
+                        "instead of the kinematic one")
+    parser.add_argument("--real-time-factor", type=float, default=1.0,
+                        help="with --sim: simulated seconds per wall-clock second (the nodes "
+                        "run on the simulated clock; default: %(default)s)")
     parser.add_argument("--domain-id", type=int, default=None,
                         help="ROS_DOMAIN_ID (default: one of 1..99 picked from the PID)")
     return parser
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = _parser().parse_args(argv)
+    parser = _parser()
+    args = parser.parse_args(argv)
+    if args.real_time_factor <= 0.0:
+        parser.error("--real-time-factor must be positive")
     scenario = scenario_path(args.scenario).resolve()
     try:
         duration = load_scenario(scenario).duration
@@ -271,7 +316,8 @@ def main(argv: list[str] | None = None) -> int:
     signal.signal(signal.SIGINT, _interrupt)
     began = time.monotonic()
     try:
-        record(scenario, duration, bag, args.profile, domain)
+        record(scenario, duration, bag, args.profile, domain, args.sim,
+               args.real_time_factor)
     except Interrupted as stop:
         print(f"\nwalk_demo: stopped by {stop}; every started process is stopped. "
               f"Partial recording: {bag}", file=sys.stderr)
@@ -282,7 +328,8 @@ def main(argv: list[str] | None = None) -> int:
     finally:
         signal.signal(signal.SIGTERM, previous)
         signal.signal(signal.SIGINT, signal.default_int_handler)
-    written = plot_walk.write_outputs(bag, output, f"walk_demo, scenario {scenario.stem}")
+    label = f"walk_demo{' --sim' if args.sim else ''}, scenario {scenario.stem}"
+    written = plot_walk.write_outputs(bag, output, label)
     print(f"[walk_demo] done in {time.monotonic() - began:.0f} s; wrote into {output}/:")
     for path in [bag, *written]:
         print(f"    {path.relative_to(output)}")
