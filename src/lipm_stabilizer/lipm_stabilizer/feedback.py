@@ -28,10 +28,13 @@ dx (and b leaks to zero), so the offset returns to zero along the same stable dy
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+
+from .vec3 import Vec, cross
 
 
 @dataclass(frozen=True)
@@ -39,8 +42,8 @@ class WorldWrench:
     """One foot's measured wrench in world axes: force, moment about the world origin, and the
     height of that foot's sole (the ground under it)."""
 
-    force: np.ndarray
-    moment: np.ndarray
+    force: Vec
+    moment: Vec
     ground_height: float
 
 
@@ -50,29 +53,29 @@ def zmp_from_wrenches(wrenches: Sequence[WorldWrench], min_force: float) -> np.n
     The ground height is the force-weighted sole height. None when the total vertical force is
     below ``min_force`` (no contact to speak of).
     """
-    force = sum((w.force for w in wrenches), np.zeros(3))
-    moment = sum((w.moment for w in wrenches), np.zeros(3))
-    if force[2] < min_force:
+    fx = fy = fz = mx = my = 0.0
+    for w in wrenches:
+        f, m = w.force, w.moment
+        fx, fy, fz, mx, my = fx + f[0], fy + f[1], fz + f[2], mx + m[0], my + m[1]
+    if fz < min_force:
         return None
     weights = np.array([max(w.force[2], 0.0) for w in wrenches])
     z = float(weights @ np.array([w.ground_height for w in wrenches]) / weights.sum())
     # moment about (px, py, z) has no horizontal part:
     # M_x - (py F_z - z F_y) = 0,  M_y - (z F_x - px F_z) = 0
-    return np.array(
-        [(z * force[0] - moment[1]) / force[2], (moment[0] + z * force[1]) / force[2], z]
-    )
+    return np.array(((z * fx - my) / fz, (mx + z * fy) / fz, z))
 
 
 def tilt_of(measured: np.ndarray, desired: np.ndarray) -> np.ndarray:
     """Horizontal rotation vector (world x, y) that takes the desired body z axis onto the
     measured one: +y = leaning forward (toward +x), +x = leaning toward -y."""
-    zd, zm = desired[:, 2], measured[:, 2]
-    axis = np.cross(zd, zm)
-    s = float(np.linalg.norm(axis))
+    zd, zm = desired[:, 2].tolist(), measured[:, 2].tolist()
+    ax, ay, az = cross(zd, zm)
+    s = math.sqrt(ax * ax + ay * ay + az * az)
     if s < 1e-15:
         return np.zeros(2)
-    angle = float(np.arctan2(s, zd @ zm))
-    return axis[:2] * (angle / s)
+    scale = math.atan2(s, zd[0] * zm[0] + zd[1] * zm[1] + zd[2] * zm[2]) / s
+    return np.array((ax * scale, ay * scale))
 
 
 class InclinationControl:

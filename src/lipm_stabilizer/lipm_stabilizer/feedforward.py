@@ -21,12 +21,14 @@ motion of every body.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
 
 from .robot_model import RobotModel
+from .vec3 import cross
 
 SUPPORT_DOUBLE, SUPPORT_LEFT, SUPPORT_RIGHT = 0, 1, 2
 _LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
@@ -35,35 +37,37 @@ _LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
 def left_share(zmp: np.ndarray, left: np.ndarray, right: np.ndarray) -> float:
     """Fraction of the load on the left foot in double support: the ZMP's position along the
     horizontal segment right sole -> left sole, clipped to [0, 1]."""
-    axis = (left - right)[:2]
-    length2 = float(axis @ axis)
+    rx, ry = float(right[0]), float(right[1])
+    ax, ay = float(left[0]) - rx, float(left[1]) - ry
+    length2 = ax * ax + ay * ay
     if length2 < 1e-12:
         return 0.5
-    return float(np.clip((zmp - right)[:2] @ axis / length2, 0.0, 1.0))
+    return min(max(((float(zmp[0]) - rx) * ax + (float(zmp[1]) - ry) * ay) / length2, 0.0), 1.0)
 
 
 def load_shares(
     support: int, zmp: np.ndarray, left: np.ndarray, right: np.ndarray
 ) -> tuple[float, float]:
     """Fraction of the load on the left and on the right foot."""
-    share = {SUPPORT_LEFT: 1.0, SUPPORT_RIGHT: 0.0}.get(support)
-    if share is None:
-        share = left_share(zmp, left, right)
+    if support == SUPPORT_LEFT:
+        return 1.0, 0.0
+    if support == SUPPORT_RIGHT:
+        return 0.0, 1.0
+    share = left_share(zmp, left, right)
     return share, 1.0 - share
 
 
 def split_contact_wrench(
-    support: int, zmp: np.ndarray, force: np.ndarray, left: np.ndarray, right: np.ndarray
+    shares: tuple[float, float], zmp: np.ndarray, force: np.ndarray, left: np.ndarray,
+    right: np.ndarray,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Wrenches (force, moment about the sole origin; world axes) on the left and right soles
-    whose sum is ``force`` acting at ``zmp``. ``left``/``right`` are the sole origins."""
-    shares = load_shares(support, zmp, left, right)
-    offset = zmp - (shares[0] * left + shares[1] * right)  # CoP offset from the sole origin
-    wrenches = []
-    for s in shares:
-        f = s * force
-        wrenches.append(np.concatenate([f, np.cross(offset, f)]))
-    return wrenches[0], wrenches[1]
+    whose sum is ``force`` acting at ``zmp``, shared by ``shares`` (``load_shares``).
+    ``left``/``right`` are the sole origins."""
+    offset = (zmp - (shares[0] * left + shares[1] * right)).tolist()  # CoP from the sole origin
+    f = force.tolist()
+    whole = np.array((*f, *cross(offset, f)))
+    return shares[0] * whole, shares[1] * whole
 
 
 @dataclass(frozen=True)
@@ -86,6 +90,10 @@ class FeedForward:
         self._limits = self._m.effortLimit[6:].copy()
         self._gravity = self._m.gravity.linear.copy()
 
+    def placement(self, frame_id: int) -> pin.SE3:
+        """World placement of a whole-body frame at the configuration of the last ``compute``."""
+        return pin.updateFramePlacement(self._m, self._d, frame_id)
+
     def compute(
         self,
         q: np.ndarray,
@@ -101,21 +109,31 @@ class FeedForward:
         pin.computeJointJacobians(m, d, q)
         frames = (r.left_frame_full, r.right_frame_full)
         origins = [pin.updateFramePlacement(m, d, f).translation for f in frames]
-        wrenches = split_contact_wrench(support, zmp, force, origins[0], origins[1])
+        shares = load_shares(support, zmp, origins[0], origins[1])
+        wrenches = list(split_contact_wrench(shares, zmp, force, origins[0], origins[1]))
         tau = pin.rnea(m, d, q, v, a).copy()
         jacobians = [pin.getFrameJacobian(m, d, fid, _LWA) for fid in frames]
         for J, w in zip(jacobians, wrenches, strict=True):
             tau -= J.T @ w
-        residual = float(np.linalg.norm(tau[:6]))
-        shares = load_shares(support, zmp, origins[0], origins[1])
+        base = tau[:6]
+        residual = math.sqrt(float(base @ base))
+        # base rows: sum_i J_i,base' (share_i dw_i) = tau_base, least norm in dw: with
+        # B_i = J_i,base (6 x 6, invertible for a free flyer), share_i dw_i = share_i^2 B_i y,
+        # (sum_i share_i^2 B_i' B_i) y = tau_base; one loaded foot: B' (dw) = tau_base
         loaded = [i for i in (0, 1) if shares[i] > 0.0]
-        # base rows: sum_i J_i,base' (share_i dw_i) = tau_base, least norm in dw
-        A = np.hstack([jacobians[i][:, :6].T * shares[i] for i in loaded])
-        correction = np.linalg.lstsq(A, tau[:6], rcond=None)[0].reshape(len(loaded), 6)
-        wrenches = list(wrenches)
-        for i, dw in zip(loaded, correction, strict=True):
-            wrenches[i] = wrenches[i] + shares[i] * dw
-            tau -= jacobians[i].T @ (shares[i] * dw)
+        if len(loaded) == 1:
+            i = loaded[0]
+            corrections = [(i, np.linalg.solve(jacobians[i][:, :6].T, base))]
+        else:
+            blocks = [jacobians[i][:, :6] for i in loaded]
+            normal = sum(shares[i] ** 2 * (B.T @ B) for i, B in zip(loaded, blocks, strict=True))
+            y = np.linalg.solve(normal, base)
+            corrections = [
+                (i, shares[i] ** 2 * (B @ y)) for i, B in zip(loaded, blocks, strict=True)
+            ]
+        for i, dw in corrections:
+            wrenches[i] = wrenches[i] + dw
+            tau -= jacobians[i].T @ dw
         joints = tau[6:]
         ratio = np.abs(joints) / self._limits
         clipped = np.clip(joints, -self._limits, self._limits)

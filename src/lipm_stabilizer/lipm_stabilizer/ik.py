@@ -84,7 +84,7 @@ class WholeBodyIK:
         self._J = np.zeros((18, m.nv))
         self._J[15:18, 3:6] = np.eye(3)  # base angular velocity is v[3:6], LOCAL
         self._e = np.zeros(18)
-        self._diag = np.diag_indices(m.nv)
+        self._diag = slice(None, None, m.nv + 1)  # the diagonal of H.flat
         self._q: np.ndarray | None = None
         self._last_step = np.zeros(m.nv)  # tangent-space motion of the last tick
 
@@ -124,7 +124,7 @@ class WholeBodyIK:
         J, e, w = self._J, self._e, self._w
         JtW = J.T * w
         H = JtW @ J
-        H[self._diag] += float(e @ (w * e)) + self._s.damping
+        H.flat[self._diag] += float(e @ (w * e)) + self._s.damping
         g = JtW @ e
         dq = _spd_solve(H, g)
         if not ((dq < lo).any() or (dq > hi).any()):

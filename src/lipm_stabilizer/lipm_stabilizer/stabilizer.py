@@ -21,28 +21,46 @@ from .feedforward import SUPPORT_LEFT, SUPPORT_RIGHT, FeedForward, FeedForwardRe
 from .ik import IKSettings, WholeBodyIK
 from .params import StabilizerParams
 from .robot_model import RobotModel, load_robot, resolve_robot_files
+from .vec3 import cross, finite
 
 SIDES = ("left", "right")
+_SUPPORTS = (0, SUPPORT_LEFT, SUPPORT_RIGHT)
 
 
 def _vector(value: Any, size: int, name: str) -> np.ndarray:
     arr = np.asarray(value, dtype=float).reshape(-1)
-    if arr.size != size or not np.all(np.isfinite(arr)):
+    if arr.size != size or not finite(arr.tolist()):
         raise ValueError(f"{name} must be {size} finite numbers (got {value!r})")
     return arr
 
 
 def _unit_quaternion(value: Any, name: str) -> np.ndarray:
     quat = _vector(value, 4, name)
-    norm = float(np.linalg.norm(quat))
-    if abs(norm - 1.0) > 0.1:
-        raise ValueError(f"{name} must be a unit quaternion x, y, z, w (norm {norm:.3g})")
-    return quat / norm
+    size = math.sqrt(float(quat @ quat))  # as np.linalg.norm: bit-identical normalisation
+    if abs(size - 1.0) > 0.1:
+        raise ValueError(f"{name} must be a unit quaternion x, y, z, w (norm {size:.3g})")
+    return quat / size
+
+
+def _pose(value: Any, name: str) -> tuple[np.ndarray, np.ndarray]:
+    pos, quat = value
+    return _vector(pos, 3, f"{name} position"), _unit_quaternion(quat, name)
 
 
 def _rotation(quat_xyzw: np.ndarray) -> np.ndarray:
-    x, y, z, w = quat_xyzw
-    return pin.Quaternion(w, x, y, z).toRotationMatrix()
+    """Rotation matrix of a unit quaternion x, y, z, w: Eigen's formula, on floats."""
+    x, y, z, w = quat_xyzw.tolist()
+    tx, ty, tz = 2.0 * x, 2.0 * y, 2.0 * z
+    twx, twy, twz = tx * w, ty * w, tz * w
+    txx, txy, txz = tx * x, ty * x, tz * x
+    tyy, tyz, tzz = ty * y, tz * y, tz * z
+    return np.array(
+        (
+            (1.0 - (tyy + tzz), txy - twz, txz + twy),
+            (txy + twz, 1.0 - (txx + tzz), tyz - twx),
+            (txz - twy, tyz + twx, 1.0 - (txx + tyy)),
+        )
+    )
 
 
 @dataclass(frozen=True)
@@ -65,16 +83,16 @@ class Target:
     def __post_init__(self) -> None:
         if not math.isfinite(self.stamp):
             raise ValueError(f"stamp must be finite (got {self.stamp})")
-        if self.support not in (0, SUPPORT_LEFT, SUPPORT_RIGHT):
+        if self.support not in _SUPPORTS:
             raise ValueError(f"support must be 0, 1 or 2 (got {self.support!r})")
-        for name in ("com", "com_velocity", "com_acceleration", "zmp"):
-            object.__setattr__(self, name, _vector(getattr(self, name), 3, name))
-        for name in ("left_foot", "right_foot"):
-            pos, quat = getattr(self, name)
-            pair = (_vector(pos, 3, f"{name} position"), _unit_quaternion(quat, name))
-            object.__setattr__(self, name, pair)
-        quat = _unit_quaternion(self.base_orientation, "base_orientation")
-        object.__setattr__(self, "base_orientation", quat)
+        put = object.__setattr__
+        put(self, "com", _vector(self.com, 3, "com"))
+        put(self, "com_velocity", _vector(self.com_velocity, 3, "com_velocity"))
+        put(self, "com_acceleration", _vector(self.com_acceleration, 3, "com_acceleration"))
+        put(self, "zmp", _vector(self.zmp, 3, "zmp"))
+        put(self, "left_foot", _pose(self.left_foot, "left_foot"))
+        put(self, "right_foot", _pose(self.right_foot, "right_foot"))
+        put(self, "base_orientation", _unit_quaternion(self.base_orientation, "base_orientation"))
         if self.com[2] - self.zmp[2] < 0.05:
             raise ValueError("com must be at least 5 cm above the zmp")
 
@@ -154,15 +172,13 @@ class Stabilizer:
         imu_id = r.frame_id(p.imu_frame)
         # imu -> base rotation at the reference posture (the IK keeps the torso there)
         self._imu_to_base = data.oMf[imu_id].rotation.T @ data.oMi[1].rotation
-        self._sensor_data = r.full.createData()
         self._sole_frame = {"left": r.left_frame_full, "right": r.right_frame_full}
         self._foot_joint = {s: r.full.frames[f].parentJoint for s, f in self._sole_frame.items()}
         self._imu: _Imu | None = None
         self._wrench: dict[str, _Wrench] = {}
-        self._contact = np.ones(2)  # ramped contact weight of each foot for inclination control
+        self._contact = [1.0, 1.0]  # ramped contact weight of each foot for inclination control
         self._q_prev: np.ndarray | None = None  # reduced
         self._v_prev: np.ndarray | None = None
-        self._q_full_prev: np.ndarray | None = None
         self._ff_prev: FeedForwardResult | None = None
         self._stamp_prev: float | None = None
         self.rejected_imu = 0
@@ -211,25 +227,22 @@ class Stabilizer:
         previous output's feed-forward assumed, both placed with that output's FK; None
         without fresh wrenches."""
         fresh = [w for w in self._wrench.values() if self._fresh(stamp, w.stamp)]
-        if not fresh or self._q_full_prev is None or self._ff_prev is None:
+        ff = self._ff_prev
+        if not fresh or ff is None:
             return None, None
-        m, d = self.robot.full, self._sensor_data
-        pin.forwardKinematics(m, d, self._q_full_prev)
-        soles = {
-            s: pin.updateFramePlacement(m, d, f).translation for s, f in self._sole_frame.items()
-        }
+        soles = {s: self._ff.placement(f).translation.tolist() for s, f in self._sole_frame.items()}
         world = []
         for w in fresh:
-            oMs = pin.updateFramePlacement(m, d, w.frame_id)
-            force = oMs.rotation @ w.force
-            moment = oMs.rotation @ w.torque + np.cross(oMs.translation, force)
-            world.append(WorldWrench(force, moment, float(soles[w.side][2])))
-        planned = [
-            WorldWrench(w[:3], w[3:] + np.cross(soles[side], w[:3]), float(soles[side][2]))
-            for side, w in zip(
-                SIDES, (self._ff_prev.left_wrench, self._ff_prev.right_wrench), strict=True
-            )
-        ]
+            oMs = self._ff.placement(w.frame_id)
+            rot = oMs.rotation
+            force = (rot @ w.force).tolist()
+            moment = rot @ w.torque + cross(oMs.translation.tolist(), force)
+            world.append(WorldWrench(force, moment.tolist(), soles[w.side][2]))
+        planned = []
+        for side, w in zip(SIDES, (ff.left_wrench, ff.right_wrench), strict=True):
+            force = w[:3].tolist()
+            moment = w[3:] + cross(soles[side], force)
+            planned.append(WorldWrench(force, moment.tolist(), soles[side][2]))
         limit = self.params.min_contact_force
         return zmp_from_wrenches(world, limit), zmp_from_wrenches(planned, limit)
 
@@ -241,17 +254,16 @@ class Stabilizer:
 
     def _foot_targets(self, target: Target, theta: np.ndarray, dt: float) -> list[pin.SE3]:
         """Sole targets, the contacting ones rotated about the reference ZMP by theta."""
-        contact = np.array(
-            [target.support != SUPPORT_RIGHT, target.support != SUPPORT_LEFT], dtype=float
-        )
         ramp = dt / self.params.inclination_time_constant
-        self._contact += np.clip(contact - self._contact, -ramp, ramp)
-        feet = []
-        for (pos, quat), weight in zip(
-            (target.left_foot, target.right_foot), self._contact, strict=True
+        weights = self._contact
+        for i, contact in enumerate(
+            (target.support != SUPPORT_RIGHT, target.support != SUPPORT_LEFT)
         ):
+            weights[i] += min(max(float(contact) - weights[i], -ramp), ramp)
+        feet = []
+        for (pos, quat), weight in zip((target.left_foot, target.right_foot), weights, strict=True):
             rot = _rotation(quat)
-            if theta.any() and weight > 0.0:
+            if weight > 0.0 and theta.any():
                 tilt = pin.exp3(np.array([theta[0], theta[1], 0.0]) * weight)
                 pos = target.zmp + tilt @ (pos - target.zmp)
                 rot = tilt @ rot
@@ -292,9 +304,9 @@ class Stabilizer:
         else:
             v = pin.difference(r.reduced, self._q_prev, q) / dt
             a = (v - self._v_prev) / dt
-        q_full = r.full_q(q)
-        ff = self._ff.compute(q_full, r.full_v(v), r.full_v(a), target.support, target.zmp, com_acc)
-        self._q_prev, self._v_prev, self._q_full_prev, self._ff_prev = q, v, q_full, ff
+        q_full, v_full = r.full_q(q), r.full_v(v)
+        ff = self._ff.compute(q_full, v_full, r.full_v(a), target.support, target.zmp, com_acc)
+        self._q_prev, self._v_prev, self._ff_prev = q, v, ff
         self._stamp_prev = target.stamp
         self.unreachable_ticks += res.unreachable
 
@@ -321,7 +333,7 @@ class Stabilizer:
         return Output(
             joint_names=list(r.joint_names),
             q=q_full[7:].copy(),
-            v=r.full_v(v)[6:],
+            v=v_full[6:],
             tau=ff.tau,
             base_position=q_full[0:3].copy(),
             base_orientation=q_full[3:7].copy(),
