@@ -8,13 +8,14 @@ from __future__ import annotations
 
 import math
 
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticArray
 from lipm_msgs.msg import StepCommand
 from rclpy.node import Node
 from rclpy.qos import QoSProfile
 from sensor_msgs.msg import Joy
 from std_msgs.msg import Header
 
+from lipm_common.diagnostics import OK, WARN, diagnostic_array
 from lipm_common.node_main import run
 from lipm_common.param_spec import Value
 from lipm_common.ros_params import ParameterBinding
@@ -117,15 +118,14 @@ class TeleopNode(Node):
             "input_alive": self._teleop.input_alive,
         }
         ok = self._teleop.input_alive
-        status = DiagnosticStatus(
-            level=DiagnosticStatus.OK if ok else DiagnosticStatus.WARN,
-            name=f"{self.get_name()}: gamepad input",
-            message="Joy input alive" if ok else "no live Joy input: walk=false",
-            hardware_id=self.get_fully_qualified_name(),
-            values=[KeyValue(key=k, value=str(v)) for k, v in values.items()],
-        )
         self._pub_diag.publish(
-            DiagnosticArray(header=Header(stamp=self.get_clock().now().to_msg()), status=[status])
+            diagnostic_array(
+                self,
+                "gamepad input",
+                OK if ok else WARN,
+                "Joy input alive" if ok else "no live Joy input: walk=false",
+                values,
+            )
         )
 
 

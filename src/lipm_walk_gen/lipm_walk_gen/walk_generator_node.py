@@ -14,7 +14,7 @@ import math
 import time
 
 from builtin_interfaces.msg import Duration as DurationMsg
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PointStamped, Twist, Vector3
 from lipm_msgs.msg import Footstep as FootstepMsg
 from lipm_msgs.msg import Footsteps, StepCommand, WalkTarget
@@ -24,6 +24,7 @@ from rclpy.time import Time
 from std_msgs.msg import ColorRGBA, Header
 from visualization_msgs.msg import Marker, MarkerArray
 
+from lipm_common.diagnostics import OK, WARN, diagnostic_array
 from lipm_common.node_main import run
 from lipm_common.param_spec import Value
 from lipm_common.ros_params import ParameterBinding
@@ -205,15 +206,14 @@ class WalkGeneratorNode(Node):
             "command_timed_out": self._timed_out,
         }
         late = summary["deadline_misses_last_s"] > 0
-        status = DiagnosticStatus(
-            level=DiagnosticStatus.WARN if late else DiagnosticStatus.OK,
-            name=f"{self.get_name()}: pattern clock",
-            message="walking" if self._gen.is_walking else "standing",
-            hardware_id=self.get_fully_qualified_name(),
-            values=[KeyValue(key=k, value=str(v)) for k, v in values.items()],
-        )
         self._pub_diag.publish(
-            DiagnosticArray(header=Header(stamp=self.get_clock().now().to_msg()), status=[status])
+            diagnostic_array(
+                self,
+                "pattern clock",
+                WARN if late else OK,
+                "walking" if self._gen.is_walking else "standing",
+                values,
+            )
         )
 
 
