@@ -14,7 +14,7 @@ from lipm_walk_gen.demo_graph import virtual_gamepad, walk_nodes
 
 REPO = Path(__file__).resolve().parents[2]
 LAUNCH = REPO / "src" / "lipm_walk_gen" / "launch" / "walk.launch.py"
-OURS = ("lipm_stabilizer", "lipm_walk_gen", "lipm_teleop")
+OURS = ("lipm_stabilizer", "lipm_walk_gen", "lipm_teleop", "lipm_sim")
 THEIRS = {("robot_state_publisher", "robot_state_publisher"), ("rviz2", "rviz2"), ("joy", None)}
 
 
@@ -98,16 +98,36 @@ def test_every_argument_is_declared_and_used():
     assert _arguments()["profile"] == DEFAULT_PROFILE
 
 
-def test_it_starts_what_walk_demo_starts():
+def _given(call: ast.Call) -> set[str]:
+    """The parameter names of a Node(...) call's dict literals."""
+    return {k.value for d in ast.walk(call) if isinstance(d, ast.Dict) for k in d.keys}
+
+
+def _remaps(call: ast.Call, sim: bool) -> tuple[tuple[str, str], ...]:
+    """A Node(...) call's remappings (``[...] if sim else [...]`` taken for ``sim``)."""
+    for kw in call.keywords:
+        if kw.arg == "remappings":
+            value = kw.value
+            if isinstance(value, ast.IfExp):
+                value = value.body if sim else value.orelse
+            return tuple(tuple(r) for r in ast.literal_eval(value))
+    return ()
+
+
+@pytest.mark.parametrize("sim", [False, True])
+def test_it_starts_what_walk_demo_starts(sim: bool):
     args = _arguments()
     nodes = _nodes()
-    for spec in walk_nodes(args["profile"]):
+    specs = [*walk_nodes(args["profile"], sim), virtual_gamepad(Path("s.yaml"), args["profile"],
+                                                                sim=sim)]
+    for spec in specs:
         call = nodes[(spec.package, spec.executable)]
-        assert (spec.package, spec.config) in [_config_name(c, args)
-                                               for c in _calls(call, "_config")]
-        given = {k.value for d in ast.walk(call) if isinstance(d, ast.Dict) for k in d.keys}
-        assert {name for name, _ in spec.params} == given
-    gamepad = virtual_gamepad(Path("s.yaml"), args["profile"])
-    call = nodes[(gamepad.package, gamepad.executable)]
-    given = {k.value for d in ast.walk(call) if isinstance(d, ast.Dict) for k in d.keys}
-    assert {name for name, _ in gamepad.params} == given
+        if spec.config:
+            assert (spec.package, spec.config) in [_config_name(c, args)
+                                                   for c in _calls(call, "_config")]
+        names, given = {name for name, _ in spec.params}, _given(call)
+        # the launch file passes use_sim_time (sim's value) to each node that runs on sim time
+        assert names - {"use_sim_time"} == given - {"use_sim_time"}, spec.executable
+        if sim:
+            assert ("use_sim_time" in names) == ("use_sim_time" in given), spec.executable
+        assert _remaps(call, sim) == spec.remaps, spec.executable
