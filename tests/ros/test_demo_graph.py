@@ -1,5 +1,6 @@
 """walk_demo end to end: a short scenario through the whole graph (the installed executables,
-as `make demo` runs them), then its recording; and a clean stop when interrupted mid-walk."""
+as `make demo` runs them), then its recording; the same with the simulator in the loop (`make
+demo SIM=1`); and a clean stop when interrupted mid-walk."""
 
 from __future__ import annotations
 
@@ -11,9 +12,9 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
-from lipm_walk_gen.bag_io import WALK_TOPICS, qualified, read_bag
+from lipm_walk_gen.bag_io import SIM_TOPICS, WALK_TOPICS, qualified, read_bag
 from lipm_walk_gen.walk_demo import BAG_NAME
-from lipm_walk_gen.walk_summary import non_finite, rate_stats
+from lipm_walk_gen.walk_summary import FALL_HEIGHT, non_finite, rate_stats, sim_figures
 from ros_harness import executable
 
 # Walk pressed at 1.0 s, 0.2 m strides; the generator fixes footholds at 0, 1.5, 2.3, 3.1 s
@@ -33,12 +34,13 @@ OUTPUTS = ("walk_topview.png", "walk_timeseries.png", "walk_robot.png", "summary
 
 
 @contextmanager
-def _demo(tmp_path: Path, scenario: str) -> Iterator[subprocess.Popen[str]]:
+def _demo(tmp_path: Path, scenario: str, *options: str) -> Iterator[subprocess.Popen[str]]:
     """walk_demo running the scenario; killed (its whole session) if a test leaves it running."""
     path = tmp_path / "scenario.yaml"
     path.write_text(scenario)
     argv = [str(executable("lipm_walk_gen", "walk_demo")), "--scenario", str(path),
-            "--output", str(tmp_path / "out"), "--domain-id", os.environ["ROS_DOMAIN_ID"]]
+            "--output", str(tmp_path / "out"), "--domain-id", os.environ["ROS_DOMAIN_ID"],
+            *options]
     demo = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                             start_new_session=True)
     try:
@@ -87,6 +89,31 @@ def test_short_scenario_through_the_graph(tmp_path: Path):
     assert not any(non_finite(bag).values())
     summary = (tmp_path / "out" / "summary.txt").read_text()
     assert f"steps taken: {STEPS}" in summary and "non-finite values: 0" in summary
+
+
+def test_short_scenario_with_the_simulator(tmp_path: Path):
+    # Half real time: the loop through ROS keeps its 5 ms periods on two shared cores (the
+    # nodes run on the simulated clock, so the walk is the same; 9 s take 18 s).
+    began = time.monotonic()
+    with _demo(tmp_path, SCENARIO, "--sim", "--real-time-factor", "0.5") as demo:
+        out, _ = demo.communicate(timeout=90)
+    assert demo.returncode == 0, out
+    assert not _our_processes()
+    for name in OUTPUTS:
+        assert (tmp_path / "out" / name).is_file(), out
+    bag = read_bag(tmp_path / "out" / BAG_NAME)
+    for topic in (*WALK_TOPICS, *SIM_TOPICS):
+        assert bag.counts.get(qualified(topic), 0) > 0, (topic, bag.counts)
+    assert bag.sim_clock and bag.walk is not None and bag.true_base is not None
+    assert int(bag.walk.step_index.max()) == STEPS
+    assert bag.true_base.position[:, 2].min() > FALL_HEIGHT  # the robot did not fall
+    assert not any(non_finite(bag).values())
+    figures = sim_figures(bag)
+    assert figures is not None and not figures.fell
+    assert figures.com_error_rms < 0.03, figures  # it walked along (a standing robot: ~0.4 m)
+    summary = (tmp_path / "out" / "summary.txt").read_text()
+    assert "fell: no" in summary and "non-finite values: 0" in summary
+    assert time.monotonic() - began < 60
 
 
 def test_interrupt_stops_every_process(tmp_path: Path):
