@@ -3,13 +3,19 @@
 Only converts: the feedback laws, the inverse kinematics and the feed-forward torques are
 `lipm_stabilizer.stabilizer`. Sensor messages (imu, left/right_foot_wrench) are optional; the
 core rejects non-finite or mis-framed ones and fades its feedback out when they stop.
+
+The 200 Hz path fills its three output messages in place, tick after tick: building nested
+geometry messages anew, or a JointState from Python lists (every float type-checked), costs
+several times as much in rclpy as setting fields and handing over ``array.array`` buffers.
 """
 
 from __future__ import annotations
 
+from array import array
+
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from geometry_msgs.msg import Point, PointStamped, Pose, PoseStamped, Quaternion, WrenchStamped
+from geometry_msgs.msg import Point, PointStamped, Pose, PoseStamped, WrenchStamped
 from lipm_msgs.msg import WalkTarget
 from rclpy.node import Node
 from rclpy.qos import QoSProfile
@@ -32,6 +38,10 @@ def _xyz(v) -> np.ndarray:
 
 def _xyzw(q) -> np.ndarray:
     return np.array((q.x, q.y, q.z, q.w))
+
+
+def _set_xyz(msg: Point, v: np.ndarray) -> None:
+    msg.x, msg.y, msg.z = v.tolist()
 
 
 def _foot(pose: Pose) -> tuple[np.ndarray, np.ndarray]:
@@ -82,6 +92,10 @@ class StabilizerNode(Node):
             WrenchStamped, "right_foot_wrench", lambda m: self._on_wrench("right", m), sensor_qos
         )
         self._stats = TickStats()
+        # output messages reused from tick to tick (see the module docstring)
+        self._joints = JointState(name=list(self._core.robot.joint_names))
+        self._base = PoseStamped()
+        self._zmp = PointStamped()
         self._frame_id = "odom"
         self._last_diagnostics: dict = {}
         self._rejected_targets = 0
@@ -125,35 +139,24 @@ class StabilizerNode(Node):
             return
         out = self._core.update(target)
         self._frame_id = msg.header.frame_id
-        header = Header(stamp=msg.header.stamp, frame_id=msg.header.frame_id)
-        self._pub_joints.publish(
-            JointState(
-                header=header,
-                name=out.joint_names,
-                position=out.q.tolist(),
-                velocity=out.v.tolist(),
-                effort=out.tau.tolist(),
-            )
-        )
-        p, q = out.base_position, out.base_orientation
-        self._pub_base.publish(
-            PoseStamped(
-                header=header,
-                pose=Pose(
-                    position=Point(x=float(p[0]), y=float(p[1]), z=float(p[2])),
-                    orientation=Quaternion(
-                        x=float(q[0]), y=float(q[1]), z=float(q[2]), w=float(q[3])
-                    ),
-                ),
-            )
-        )
+        header = msg.header
+        joints = self._joints
+        joints.header = header
+        joints.position = array("d", out.q.tobytes())
+        joints.velocity = array("d", out.v.tobytes())
+        joints.effort = array("d", out.tau.tobytes())
+        self._pub_joints.publish(joints)
+        base = self._base
+        base.header = header
+        _set_xyz(base.pose.position, out.base_position)
+        o = base.pose.orientation
+        o.x, o.y, o.z, o.w = out.base_orientation.tolist()
+        self._pub_base.publish(base)
         if out.measured_zmp is not None:
-            z = out.measured_zmp
-            self._pub_zmp.publish(
-                PointStamped(
-                    header=header, point=Point(x=float(z[0]), y=float(z[1]), z=float(z[2]))
-                )
-            )
+            zmp = self._zmp
+            zmp.header = header
+            _set_xyz(zmp.point, out.measured_zmp)
+            self._pub_zmp.publish(zmp)
         self._last_diagnostics = out.diagnostics
         self._stats.tick(now.nanoseconds * 1e-9, (self.get_clock().now() - now).nanoseconds * 1e-9)
 
