@@ -5,9 +5,12 @@ IN_ENV := source scripts/env.sh &&
 PYTEST_ARGS ?=
 # make demo SCENARIO=circle (a name in lipm_teleop's config/scenarios) or SCENARIO=path/to.yaml
 SCENARIO ?= paper_experiment
-# make demo SIM=1: the same walk on the MuJoCo simulation (lipm_sim) at RTF x real time.
+# make demo SIM=1: the same walk on the MuJoCo simulation (lipm_sim) at RTF x real time. The
+# nodes run on the simulated clock, so the walk does not depend on RTF; on two shared cores the
+# loop at real time misses 5 ms periods (skipped walk targets, late commands) and the robot
+# falls, at 0.5 it walks the paper's experiment (RTF=1 on a faster machine).
 SIM ?= 0
-RTF ?= 1.0
+RTF ?= 0.5
 
 .PHONY: setup build test lint bench sim-eval demo clean
 
