@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 from builtin_interfaces.msg import Time as TimeMsg
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import (
     Point,
     PointStamped,
@@ -36,6 +36,7 @@ from rosgraph_msgs.msg import Clock as ClockMsg
 from sensor_msgs.msg import Imu, JointState
 from std_msgs.msg import Header
 
+from lipm_common.diagnostics import ERROR, OK, diagnostic_array
 from lipm_common.node_main import run
 from lipm_common.ros_params import ParameterBinding, ParameterError
 from lipm_common.tick_stats import TickStats
@@ -210,15 +211,15 @@ class SimulatorNode(Node):
             "base_height": round(sim.base_height(), 4),
             "rejected_commands": self._rejected,
         }
-        status = DiagnosticStatus(
-            level=DiagnosticStatus.ERROR if fallen else DiagnosticStatus.OK,
-            name=f"{self.get_name()}: physics",
-            message="fallen (base below fall_height)" if fallen else "standing",
-            hardware_id=self.get_fully_qualified_name(),
-            values=[KeyValue(key=str(k), value=str(v)) for k, v in values.items()],
-        )
         self._pub_diag.publish(
-            DiagnosticArray(header=Header(stamp=_stamp(sim.time)), status=[status])
+            diagnostic_array(
+                self,
+                "physics",
+                ERROR if fallen else OK,
+                "fallen (base below fall_height)" if fallen else "standing",
+                values,
+                stamp=_stamp(sim.time),
+            )
         )
 
 

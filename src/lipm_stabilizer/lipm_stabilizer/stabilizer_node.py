@@ -14,15 +14,14 @@ from __future__ import annotations
 from array import array
 
 import numpy as np
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import Point, PointStamped, Pose, PoseStamped, WrenchStamped
 from lipm_msgs.msg import WalkTarget
 from rclpy.node import Node
 from rclpy.qos import QoSProfile
-from rclpy.time import Time
 from sensor_msgs.msg import Imu, JointState
-from std_msgs.msg import Header
 
+from lipm_common.diagnostics import OK, WARN, diagnostic_array
 from lipm_common.node_main import run
 from lipm_common.ros_params import ParameterBinding, ParameterError
 from lipm_common.tick_stats import TickStats
@@ -167,16 +166,14 @@ class StabilizerNode(Node):
             "rejected_targets": self._rejected_targets,
         }
         unreachable = bool(self._last_diagnostics.get("unreachable", False))
-        status = DiagnosticStatus(
-            level=DiagnosticStatus.WARN if unreachable else DiagnosticStatus.OK,
-            name=f"{self.get_name()}: whole-body IK",
-            message="target unreachable: closest feasible posture" if unreachable else "tracking",
-            hardware_id=self.get_fully_qualified_name(),
-            values=[KeyValue(key=str(k), value=str(v)) for k, v in values.items()],
-        )
-        stamp: Time = self.get_clock().now()
         self._pub_diag.publish(
-            DiagnosticArray(header=Header(stamp=stamp.to_msg()), status=[status])
+            diagnostic_array(
+                self,
+                "whole-body IK",
+                WARN if unreachable else OK,
+                "target unreachable: closest feasible posture" if unreachable else "tracking",
+                values,
+            )
         )
 
 
