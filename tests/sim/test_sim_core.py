@@ -97,6 +97,10 @@ def test_servo_interpolates_extrapolates_then_holds_and_clips() -> None:
     assert np.allclose(q, 1.02) and np.allclose(v, 0.0)
     servo.command(_cmd(0.004, 9.0))  # older than the newest: ignored
     assert np.allclose(servo.targets(0.005)[0], 1.0)
+    servo.command(_cmd(0.005, 1.5, v=2.0, tau=3.0))  # same instant (a burst): the newest wins
+    assert np.allclose(servo.targets(0.005)[0], 1.5)
+    assert np.allclose(servo.targets(0.0025)[0], 0.75)  # still interpolated from the previous
+    servo.command(_cmd(0.005, 1.0, v=2.0, tau=3.0))
     tau = servo.torque(0.005, np.full(2, -1.0), np.zeros(2))
     assert np.allclose(tau, 50.0)  # 100 * 2 + 10 * 2 + 3, clipped to the effort limit
 

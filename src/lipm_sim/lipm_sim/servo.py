@@ -58,9 +58,13 @@ class JointServo:
         self._blend_start = -np.inf
 
     def command(self, cmd: JointCommand) -> None:
-        """Take a new command (stamps must increase; an older one replaces nothing)."""
+        """Take a new command (an older one replaces nothing; one for the same instant, as in a
+        burst that arrived between two simulation steps, replaces the last: the newest wins)."""
         last = self._last
-        if last is not None and cmd.stamp <= last.stamp:
+        if last is not None and cmd.stamp < last.stamp:
+            return
+        if last is not None and cmd.stamp == last.stamp:
+            self._last = cmd
             return
         if last is None or cmd.stamp - last.stamp > self._max_extrapolation:
             self._held = self.targets(cmd.stamp)
