@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
@@ -150,3 +151,34 @@ def test_timing_change_is_refused_while_walking_and_taken_at_rest(ros, nodes):
     # The new pattern starts where the robot stands: no jump.
     assert abs(targets.messages[-1].com.x - x_rest) < 1e-9
     assert all(_finite(m) for m in targets.messages)
+
+
+def _inside(point: tuple[float, float], ring: list[tuple[float, float]]) -> bool:
+    """Point in a closed convex ring (either orientation), boundary included."""
+    crosses = [
+        (bx - ax) * (point[1] - ay) - (by - ay) * (point[0] - ax)
+        for (ax, ay), (bx, by) in itertools.pairwise(ring)
+    ]
+    return all(c >= -1e-9 for c in crosses) or all(c <= 1e-9 for c in crosses)
+
+
+def test_markers_show_soles_support_polygon_and_the_zmp_inside_it(ros, nodes):
+    from visualization_msgs.msg import Marker, MarkerArray
+
+    markers = ros.subscribe(MarkerArray, "footstep_markers")
+    _targets, proc = _start(ros, nodes)
+    pub = ros.publisher(StepCommand, "step_command")
+    assert ros.wait_for_subscriber(pub)
+    _walk_for(ros, pub, 3.0, stride_x=0.2)
+    namespaces = {m.ns for array in markers.messages for m in array.markers}
+    assert {"placed", "planned", "support_polygon", "zmp", "com"} <= namespaces, namespaces
+    checked = 0
+    for array in markers.messages:
+        by_ns = {m.ns: m for m in array.markers if m.action == Marker.ADD}
+        if "support_polygon" in by_ns:
+            ring = [(q.x, q.y) for q in by_ns["support_polygon"].points]
+            zmp = by_ns["zmp"].pose.position
+            assert ring[0] == ring[-1] and len(ring) >= 5
+            assert _inside((zmp.x, zmp.y), ring), (zmp, ring)
+            checked += 1
+    assert checked > 40, proc.output()  # 20 Hz over the walk

@@ -13,16 +13,15 @@ from __future__ import annotations
 import math
 import time
 
-from builtin_interfaces.msg import Duration as DurationMsg
 from diagnostic_msgs.msg import DiagnosticArray
-from geometry_msgs.msg import PointStamped, Twist, Vector3
+from geometry_msgs.msg import PointStamped, Twist
 from lipm_msgs.msg import Footstep as FootstepMsg
 from lipm_msgs.msg import Footsteps, StepCommand, WalkTarget
 from rclpy.node import Node
 from rclpy.qos import QoSProfile
 from rclpy.time import Time
-from std_msgs.msg import ColorRGBA, Header
-from visualization_msgs.msg import Marker, MarkerArray
+from std_msgs.msg import Header
+from visualization_msgs.msg import MarkerArray
 
 from lipm_common.diagnostics import OK, WARN, diagnostic_array
 from lipm_common.node_main import run
@@ -30,6 +29,7 @@ from lipm_common.param_spec import Value
 from lipm_common.ros_params import ParameterBinding
 from lipm_common.tick_stats import TickStats
 from lipm_walk_gen.generator import WalkGenerator
+from lipm_walk_gen.markers import footstep_markers, support_markers
 from lipm_walk_gen.messages import fill_walk_target, footstep_msg, pattern_stamp, point
 from lipm_walk_gen.params import SPECS, WalkParams
 from lipm_walk_gen.pattern import PatternSample
@@ -42,8 +42,7 @@ LIVE_PARAMETERS = {"max_stride_x", "max_stride_y", "max_turn", "command_timeout"
 # Landed footholds in each Footsteps message (and as markers): enough to see the recent walk
 # without rebuilding a long history once a step inside the 200 Hz loop.
 PUBLISHED_HISTORY = 8
-LEFT_COLOR = ColorRGBA(r=0.15, g=0.45, b=0.95, a=0.8)
-RIGHT_COLOR = ColorRGBA(r=0.95, g=0.35, b=0.15, a=0.8)
+MARKER_RATE = 20.0  # [Hz] support polygon, ZMP and CoM markers (enough for a viewer)
 
 
 class WalkGeneratorNode(Node):
@@ -70,6 +69,7 @@ class WalkGeneratorNode(Node):
         self._footsteps_key: tuple | None = None
         self._placed_msgs: dict[int, FootstepMsg] = {}  # by step index
         self._target_msg = WalkTarget()  # filled in place every tick
+        self._marker_every = max(1, round(p.rate / MARKER_RATE))
         self.create_timer(1.0 / p.rate, self._on_tick)
         self.create_timer(1.0, self._publish_diagnostics)
         self.get_logger().info(
@@ -150,6 +150,9 @@ class WalkGeneratorNode(Node):
         self._pub_com.publish(PointStamped(header=header, point=point(sample.com)))
         self._pub_zmp.publish(PointStamped(header=header, point=point(sample.zmp)))
         self._publish_footsteps(header, sample)
+        if k % self._marker_every == 0:
+            markers = support_markers(header, sample, self._binding.params)
+            self._pub_markers.publish(MarkerArray(markers=markers))
         self._stats.tick(now.nanoseconds * 1e-9, time.perf_counter() - began)
 
     def _publish_footsteps(self, header: Header, sample: PatternSample) -> None:
@@ -174,28 +177,9 @@ class WalkGeneratorNode(Node):
             planned=[footstep_msg(f, origin) for f in planned],
         )
         self._pub_steps.publish(msg)
-        self._pub_markers.publish(self._markers(header, msg))
-
-    def _markers(self, header: Header, steps: Footsteps) -> MarkerArray:
         p = self._binding.params
-        markers = [Marker(header=header, action=Marker.DELETEALL)]
-        for ns, group, alpha in (("placed", steps.placed, 0.35), ("planned", steps.planned, 0.9)):
-            for i, f in enumerate(group):
-                color = LEFT_COLOR if f.side == FootstepMsg.LEFT else RIGHT_COLOR
-                markers.append(
-                    Marker(
-                        header=header,
-                        ns=ns,
-                        id=i,
-                        type=Marker.CUBE,
-                        action=Marker.ADD,
-                        pose=f.pose,
-                        scale=Vector3(x=p.foot_length, y=p.foot_width, z=0.005),
-                        color=ColorRGBA(r=color.r, g=color.g, b=color.b, a=alpha),
-                        lifetime=DurationMsg(sec=0),
-                    )
-                )
-        return MarkerArray(markers=markers)
+        markers = footstep_markers(header, msg, p) + support_markers(header, sample, p)
+        self._pub_markers.publish(MarkerArray(markers=markers))
 
     def _publish_diagnostics(self) -> None:
         summary = self._stats.summary()
