@@ -145,13 +145,14 @@ class StabilizerNode(Node):
         joints.velocity = array("d", out.v.tobytes())
         joints.effort = array("d", out.tau.tobytes())
         self._pub_joints.publish(joints)
-        base = self._base
-        base.header = header
-        _set_xyz(base.pose.position, out.base_position)
-        o = base.pose.orientation
-        o.x, o.y, o.z, o.w = out.base_orientation.tolist()
-        self._pub_base.publish(base)
-        if out.measured_zmp is not None:
+        if self._pub_base.get_subscription_count():  # costs only when someone listens
+            base = self._base
+            base.header = header
+            _set_xyz(base.pose.position, out.base_position)
+            o = base.pose.orientation
+            o.x, o.y, o.z, o.w = out.base_orientation.tolist()
+            self._pub_base.publish(base)
+        if out.measured_zmp is not None and self._pub_zmp.get_subscription_count():
             zmp = self._zmp
             zmp.header = header
             _set_xyz(zmp.point, out.measured_zmp)

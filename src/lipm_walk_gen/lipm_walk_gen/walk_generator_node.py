@@ -147,10 +147,13 @@ class WalkGeneratorNode(Node):
         header = Header(stamp=stamp, frame_id=self._binding.params.frame_id)
         target = fill_walk_target(self._target_msg, header, sample, self._start.nanoseconds)
         self._pub_target.publish(target)
-        self._pub_com.publish(PointStamped(header=header, point=point(sample.com)))
-        self._pub_zmp.publish(PointStamped(header=header, point=point(sample.zmp)))
+        # The plotting and viewing topics cost only when someone listens.
+        if self._pub_com.get_subscription_count():
+            self._pub_com.publish(PointStamped(header=header, point=point(sample.com)))
+        if self._pub_zmp.get_subscription_count():
+            self._pub_zmp.publish(PointStamped(header=header, point=point(sample.zmp)))
         self._publish_footsteps(header, sample)
-        if k % self._marker_every == 0:
+        if k % self._marker_every == 0 and self._pub_markers.get_subscription_count():
             markers = support_markers(header, sample, self._binding.params)
             self._pub_markers.publish(MarkerArray(markers=markers))
         self._stats.tick(now.nanoseconds * 1e-9, time.perf_counter() - began)
@@ -177,9 +180,10 @@ class WalkGeneratorNode(Node):
             planned=[footstep_msg(f, origin) for f in planned],
         )
         self._pub_steps.publish(msg)
-        p = self._binding.params
-        markers = footstep_markers(header, msg, p) + support_markers(header, sample, p)
-        self._pub_markers.publish(MarkerArray(markers=markers))
+        if self._pub_markers.get_subscription_count():
+            p = self._binding.params
+            markers = footstep_markers(header, msg, p) + support_markers(header, sample, p)
+            self._pub_markers.publish(MarkerArray(markers=markers))
 
     def _publish_diagnostics(self) -> None:
         summary = self._stats.summary()
