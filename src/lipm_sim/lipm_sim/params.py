@@ -10,6 +10,7 @@ from dataclasses import dataclass, fields
 from typing import Any
 
 from lipm_common.param_spec import ParamSpec, validate
+from lipm_stabilizer.params import check_robot_choice
 
 #: parameters the node takes while running (a push); the others apply at start-up
 LIVE_PARAMETERS = frozenset({"push_time", "push_impulse_x", "push_impulse_y", "push_duration"})
@@ -133,15 +134,7 @@ class SimParams:
     def from_values(cls, values: dict[str, Any]) -> SimParams:
         """Validate ranges (``ParamSpec``) and cross-constraints; ``ValueError`` says why."""
         v = validate(SPECS, values)
-        if v["srdf_path"] and not v["urdf_path"]:
-            raise ValueError("srdf_path is only used with urdf_path (set both, or neither)")
-        if v["urdf_path"] and v["reference_posture"] and not v["srdf_path"]:
-            raise ValueError(
-                f"reference_posture {v['reference_posture']!r} needs srdf_path with urdf_path "
-                "(or set reference_posture to '')"
-            )
-        if v["left_foot_frame"] == v["right_foot_frame"]:
-            raise ValueError("left_foot_frame and right_foot_frame must differ")
+        check_robot_choice(v)
         if 1.0 / v["rate"] < v["timestep"]:
             raise ValueError(f"rate ({v['rate']} Hz) must not exceed 1 / timestep")
         return cls(**{f.name: v[f.name] for f in fields(cls)})

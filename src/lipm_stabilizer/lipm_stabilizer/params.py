@@ -3,6 +3,7 @@ frozen ``StabilizerParams`` the core uses."""
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, fields
 from typing import Any
 
@@ -175,6 +176,19 @@ SPECS: tuple[ParamSpec, ...] = (
 )
 
 
+def check_robot_choice(v: Mapping[str, Any]) -> None:
+    """The robot parameters (shared with the simulator, which loads the same robot) agree."""
+    if v["srdf_path"] and not v["urdf_path"]:
+        raise ValueError("srdf_path is only used with urdf_path (set both, or neither)")
+    if v["urdf_path"] and v["reference_posture"] and not v["srdf_path"]:
+        raise ValueError(
+            f"reference_posture {v['reference_posture']!r} needs srdf_path with urdf_path "
+            "(or set reference_posture to '')"
+        )
+    if v["left_foot_frame"] == v["right_foot_frame"]:
+        raise ValueError("left_foot_frame and right_foot_frame must differ")
+
+
 @dataclass(frozen=True)
 class StabilizerParams:
     robot: str
@@ -214,15 +228,7 @@ class StabilizerParams:
     def from_values(cls, values: dict[str, Any]) -> StabilizerParams:
         """Validate ranges (``ParamSpec``) and cross-constraints; ``ValueError`` says why."""
         v = validate(SPECS, values)
-        if v["srdf_path"] and not v["urdf_path"]:
-            raise ValueError("srdf_path is only used with urdf_path (set both, or neither)")
-        if v["urdf_path"] and v["reference_posture"] and not v["srdf_path"]:
-            raise ValueError(
-                f"reference_posture {v['reference_posture']!r} needs srdf_path with urdf_path "
-                "(or set reference_posture to '')"
-            )
-        if v["left_foot_frame"] == v["right_foot_frame"]:
-            raise ValueError("left_foot_frame and right_foot_frame must differ")
+        check_robot_choice(v)
         if v["sensor_timeout"] < 1.0 / v["rate"]:
             raise ValueError(
                 f"sensor_timeout ({v['sensor_timeout']} s) must be at least one tick "
