@@ -11,14 +11,14 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from lipm_sim.closed_loop import build_loop, target_of
+from lipm_sim.closed_loop import build_loop
 from lipm_sim.evaluation import _polygon_margin
 from lipm_sim.experiments import simulate, straight_walk
 from lipm_sim.params import SPECS, SimParams
 from lipm_sim.robot import make_simulation
 from lipm_sim.servo import JointCommand, JointServo
 from lipm_stabilizer.params import StabilizerParams
-from lipm_stabilizer.stabilizer import Stabilizer
+from lipm_stabilizer.stabilizer import Stabilizer, Target
 from lipm_walk_gen.params import WalkParams
 
 REPO = Path(__file__).resolve().parents[2]
@@ -68,7 +68,7 @@ def test_standing_sensors_read_out_in_the_stabilizers_conventions() -> None:
         assert np.allclose(sole_rot @ sim.foot_wrench(side).force, truth.feet[side].force,
                            atol=2.0)
     loop._sense()
-    measured = stab.update(target_of(loop.gen.sample(1.0))).measured_zmp
+    measured = stab.update(Target.of_sample(loop.gen.sample(1.0))).measured_zmp
     assert measured is not None
     assert np.linalg.norm((measured - truth.zmp)[:2]) < 0.003
     imu = sim.imu()

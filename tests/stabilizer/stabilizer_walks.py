@@ -190,17 +190,4 @@ def paper_experiment_targets() -> list[Target]:
         paper_experiment_commands(params),
         walk_duration(params, len(PAPER_STEPS) + STOP_STEPS),
     )
-    return [
-        Target(
-            stamp=s.t,
-            support=s.support,
-            com=s.com,
-            com_velocity=s.com_velocity,
-            com_acceleration=s.com_acceleration,
-            zmp=s.zmp,
-            left_foot=(s.left_foot.position, s.left_foot.quaternion),
-            right_foot=(s.right_foot.position, s.right_foot.quaternion),
-            base_orientation=s.base_orientation,
-        )
-        for s in samples
-    ]
+    return [Target.of_sample(s) for s in samples]

@@ -32,21 +32,6 @@ TimedCommand = tuple[float, StepCommand]
 _NAN3 = np.full(3, np.nan)
 
 
-def target_of(sample: PatternSample) -> Target:
-    """The stabilizer's view of one generator sample."""
-    return Target(
-        stamp=sample.t,
-        support=sample.support,
-        com=sample.com,
-        com_velocity=sample.com_velocity,
-        com_acceleration=sample.com_acceleration,
-        zmp=sample.zmp,
-        left_foot=(sample.left_foot.position, sample.left_foot.quaternion),
-        right_foot=(sample.right_foot.position, sample.right_foot.quaternion),
-        base_orientation=sample.base_orientation,
-    )
-
-
 @dataclass
 class WalkLog:
     """Plan and ground truth per tick (lists of arrays; ``arrays`` stacks them)."""
@@ -129,7 +114,7 @@ class ClosedLoop:
 
     def start(self) -> None:
         """Put the robot in the stabilizer's first posture, at rest, at pattern time 0."""
-        out = self.stab.update(target_of(self.gen.sample(0.0)))
+        out = self.stab.update(Target.of_sample(self.gen.sample(0.0)))
         q = self.sim.servo.targets(0.0)[0].copy()
         q[self._index] = out.q
         self.sim.reset(out.base_position, out.base_orientation, q)
@@ -154,7 +139,7 @@ class ClosedLoop:
             sample = self.gen.sample(t)
             if self.feedback:
                 self._sense()
-            out = self.stab.update(target_of(sample))
+            out = self.stab.update(Target.of_sample(sample))
             self._command(t, out.q, out.v, out.tau)
             log.add(sample, self.sim.truth(), out.measured_zmp)
             if self.sim.fallen():

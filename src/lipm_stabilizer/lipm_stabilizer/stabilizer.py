@@ -80,6 +80,22 @@ class Target:
     right_foot: tuple[np.ndarray, np.ndarray]
     base_orientation: np.ndarray  # quaternion x, y, z, w
 
+    @classmethod
+    def of_sample(cls, sample: Any) -> Target:
+        """The target of one walk-generator sample (``lipm_walk_gen.pattern.PatternSample``,
+        read by attribute so that this package does not depend on the generator)."""
+        return cls(
+            stamp=sample.t,
+            support=sample.support,
+            com=sample.com,
+            com_velocity=sample.com_velocity,
+            com_acceleration=sample.com_acceleration,
+            zmp=sample.zmp,
+            left_foot=(sample.left_foot.position, sample.left_foot.quaternion),
+            right_foot=(sample.right_foot.position, sample.right_foot.quaternion),
+            base_orientation=sample.base_orientation,
+        )
+
     def __post_init__(self) -> None:
         if not math.isfinite(self.stamp):
             raise ValueError(f"stamp must be finite (got {self.stamp})")
