@@ -60,3 +60,24 @@ def isolated_ros_env(base: dict[str, str] | None = None) -> dict[str, str]:
     env["ROS_DOMAIN_ID"] = str(200 + os.getpid() % 30)
     env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
     return env
+
+
+def diagnostic_column(windows: Sequence[dict], key: str) -> np.ndarray:
+    """One value of a node's 1 Hz /diagnostics windows, as an array (windows without it skipped)."""
+    return np.array([float(w[key]) for w in windows if key in w])
+
+
+def compute_summary(windows: Sequence[dict]) -> dict[str, float]:
+    """The node's own tick compute time over its diagnostics windows [us]."""
+    p99 = diagnostic_column(windows, "compute_us_p99")
+    return {
+        "p50": float(np.median(diagnostic_column(windows, "compute_us_p50"))),
+        "p99": float(np.median(p99)),
+        "p99_worst_window": float(p99.max()),
+        "max": float(diagnostic_column(windows, "compute_us_max").max()),
+    }
+
+
+def ms_line(p: dict[str, float]) -> str:
+    """p50 / p99 / max of a percentiles() dict in milliseconds, aligned for the tables."""
+    return f"p50 {p['p50']:6.3f}  p99 {p['p99']:6.3f}  max {p['max']:7.3f} ms"

@@ -30,9 +30,11 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _bench_common import (
     REPO,
     bench_seconds,
+    compute_summary,
     emit_summary,
     isolated_ros_env,
     machine_note,
+    ms_line,
     percentiles,
 )
 
@@ -72,23 +74,13 @@ def analyse(sent: dict, received: dict) -> dict:
         if first + 1e9 <= d["arrival_ns"] <= pub_times[-1] + 0.5e9
     ]
     if windows:
-        def col(key: str) -> np.ndarray:
-            return np.array([float(w[key]) for w in windows if key in w])
-
         out["diag_windows"] = len(windows)
-        out["compute_us"] = {
-            "p50": float(np.median(col("compute_us_p50"))),
-            "p99": float(np.median(col("compute_us_p99"))),
-            "p99_worst_window": float(col("compute_us_p99").max()),
-            "max": float(col("compute_us_max").max()),
-        }
+        out["compute_us"] = compute_summary(windows)
     return out
 
 
 def report(r: dict) -> None:
-    def ms(p: dict) -> str:
-        return f"p50 {p['p50']:6.3f}  p99 {p['p99']:6.3f}  max {p['max']:7.3f} ms"
-
+    ms = ms_line
     print(f"stabilizer node: walk_target -> joint_states over {r['seconds']:.1f} s, "
           "WalkTargets at 200 Hz from separate processes")
     print(f"  {machine_note()}")

@@ -34,9 +34,12 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _bench_common import (
     REPO,
     bench_seconds,
+    compute_summary,
+    diagnostic_column,
     emit_summary,
     isolated_ros_env,
     machine_note,
+    ms_line,
     percentiles,
 )
 
@@ -119,25 +122,16 @@ def analyse(data: dict) -> dict:
         if begin + 1e9 <= d["arrival_ns"] <= end + 0.5e9
     ]
     if windows:
-        def col(key: str) -> np.ndarray:
-            return np.array([float(w[key]) for w in windows if key in w])
-
         out["diag_windows"] = len(windows)
-        out["diag_deadline_misses"] = int(col("deadline_misses_last_s").sum())
-        out["diag_rate_hz"] = percentiles(col("rate_hz"))
-        out["compute_us"] = {
-            "p50": float(np.median(col("compute_us_p50"))),
-            "p99": float(np.median(col("compute_us_p99"))),
-            "p99_worst_window": float(col("compute_us_p99").max()),
-            "max": float(col("compute_us_max").max()),
-        }
+        misses = diagnostic_column(windows, "deadline_misses_last_s")
+        out["diag_deadline_misses"] = int(misses.sum())
+        out["diag_rate_hz"] = percentiles(diagnostic_column(windows, "rate_hz"))
+        out["compute_us"] = compute_summary(windows)
     return out
 
 
 def report(r: dict) -> None:
-    def ms(p: dict) -> str:
-        return f"p50 {p['p50']:6.3f}  p99 {p['p99']:6.3f}  max {p['max']:7.3f} ms"
-
+    ms = ms_line
     print(f"walk_generator node while walking (StepCommand {COMMAND_RATE:g} Hz, strides and turn "
           f"varying), {r['seconds']:.1f} s measured by a separate subscriber process")
     print(f"  {machine_note()}")
