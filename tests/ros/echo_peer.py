@@ -1,34 +1,28 @@
 """A second process for message round trips: republish every message of one type unchanged.
 
+It runs through ``lipm_common.node_main.run``, as our executables do, so that a SIGINT that
+lands inside a take stops it cleanly (exit 0) like them.
+
 Usage: python echo_peer.py <module.msg.Type> <in_topic> <out_topic>
 """
 
 import importlib
 import sys
 
-import rclpy
-from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
 from rclpy.qos import QoSProfile
 
+from lipm_common.node_main import run
 
-def main() -> None:
+
+def echo_node() -> Node:
     module, _, type_name = sys.argv[1].rpartition(".")
     msg_type = getattr(importlib.import_module(module), type_name)
-    rclpy.init()
-    node = rclpy.create_node("echo_peer")
+    node = Node("echo_peer")
     pub = node.create_publisher(msg_type, sys.argv[3], QoSProfile(depth=10))
     node.create_subscription(msg_type, sys.argv[2], pub.publish, QoSProfile(depth=10))
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    except RuntimeError:
-        if rclpy.ok():  # not the SIGINT shutdown interrupting a take (see lipm_common.node_main)
-            raise
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+    return node
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(run(echo_node, "echo_peer"))

@@ -9,8 +9,10 @@ import signal
 import subprocess
 import time
 from collections.abc import Iterator
-from contextlib import contextmanager
+from contextlib import contextmanager, suppress
 from pathlib import Path
+
+import pytest
 
 from lipm_walk_gen.bag_io import SIM_TOPICS, WALK_TOPICS, qualified, read_bag
 from lipm_walk_gen.walk_demo import BAG_NAME
@@ -64,6 +66,16 @@ def _our_processes() -> list[int]:
         if b"/install/lipm_" in cmdline and domain in environ and int(proc.name) != os.getpid():
             found.append(int(proc.name))
     return found
+
+
+@pytest.fixture(autouse=True)
+def _no_leftovers() -> Iterator[None]:
+    """A test that fails with processes of the demo left running kills them, so that they do
+    not publish into the tests after it (they share this run's ROS domain)."""
+    yield
+    for pid in _our_processes():
+        with suppress(ProcessLookupError):
+            os.kill(pid, signal.SIGKILL)
 
 
 def test_short_scenario_through_the_graph(tmp_path: Path):

@@ -1,15 +1,21 @@
 """The one ``main`` of every executable: start rclpy, spin a node, stop cleanly.
 
 SIGINT and SIGTERM shut the context down (rclpy's own signal handlers); spinning then ends
-with ``ExternalShutdownException`` or ``KeyboardInterrupt`` (or, when the shutdown lands inside
-rclpy, another exception raised while rclpy is no longer ok), which is a normal stop: exit 0, no
-traceback. An invalid parameter at start-up is reported in one line and exits 2.
+with ``ExternalShutdownException`` or ``KeyboardInterrupt``, which is a normal stop: exit 0, no
+traceback. A signal can also land inside rclpy: rclpy's handler chains to Python's, whose
+KeyboardInterrupt raised while a message is being converted surfaces as a RuntimeError of the
+take, before rclpy's signal thread has shut the context down (seen on a loaded CI machine).
+So the Python-level handlers installed here note every stop signal, and any exception after
+one is the requested stop too. An invalid parameter at start-up is reported in one line and
+exits 2.
 """
 
 from __future__ import annotations
 
+import signal
 import sys
 from collections.abc import Callable
+from types import FrameType
 
 import rclpy
 import rclpy.logging
@@ -19,8 +25,24 @@ from rclpy.node import Node
 from lipm_common.ros_params import ParameterError
 
 
+class StopSignals:
+    """Python-level SIGINT/SIGTERM handlers (rclpy's own chain to them) that remember a stop
+    was asked; SIGINT still raises KeyboardInterrupt, as Python's default handler does."""
+
+    def __init__(self) -> None:
+        self.received: list[int] = []
+        for signum in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(signum, self._note)
+
+    def _note(self, signum: int, _frame: FrameType | None) -> None:
+        self.received.append(signum)
+        if signum == signal.SIGINT:
+            raise KeyboardInterrupt
+
+
 def run(make_node: Callable[[], Node], name: str) -> int:
     """Create the node with ``make_node`` and spin it until shutdown; return the exit code."""
+    stop = StopSignals()  # before rclpy.init, so that rclpy's handlers chain to these
     rclpy.init(args=sys.argv)
     # The executor first: a signal during the node's construction then finds it complete.
     executor = SingleThreadedExecutor()
@@ -36,9 +58,9 @@ def run(make_node: Callable[[], Node], name: str) -> int:
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except Exception:
-        # A signal's shutdown can land inside rclpy (a message being taken, the node being
-        # created) and surface as another exception. That is still a requested stop.
-        if rclpy.ok():
+        # A stop signal landing inside rclpy (a message being taken, the node being created)
+        # can surface as another exception. That is still the requested stop.
+        if rclpy.ok() and not stop.received:
             raise
     finally:
         executor.shutdown()

@@ -25,6 +25,8 @@ import signal
 import subprocess
 import sys
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from functools import partial
 from pathlib import Path
@@ -64,8 +66,32 @@ class Interrupted(Exception):  # noqa: N818 (a stop request, not an error)
     """SIGTERM (or SIGINT) asked the demo to stop."""
 
 
-def _interrupt(signum: int, _frame: FrameType | None) -> None:
-    raise Interrupted(signal.Signals(signum).name)
+class StopSignals:
+    """SIGINT and SIGTERM raise ``Interrupted``, except inside ``deferred()``, which raises it
+    when the block ends: a process being started is then on the list that ``stop_all`` ends
+    (a Ctrl-C between its fork and the list's append left it running)."""
+
+    def __init__(self) -> None:
+        self._pending: list[str] | None = None
+
+    def __call__(self, signum: int, _frame: FrameType | None) -> None:
+        name = signal.Signals(signum).name
+        if self._pending is None:
+            raise Interrupted(name)
+        self._pending.append(name)
+
+    @contextmanager
+    def deferred(self) -> Iterator[None]:
+        self._pending = []
+        try:
+            yield
+        finally:
+            pending, self._pending = self._pending, None
+            if pending:
+                raise Interrupted(pending[0])
+
+
+_interrupt = StopSignals()
 
 
 @dataclass
@@ -89,13 +115,13 @@ class Processes:
 
     def start(self, spec: NodeSpec) -> Started:
         log = self.log_dir / f"{spec.executable}.log"
-        with log.open("wb") as out:
+        with _interrupt.deferred(), log.open("wb") as out:
             popen = subprocess.Popen(
                 spec.argv(), env=self.env, stdout=out, stderr=subprocess.STDOUT,
                 start_new_session=True,
             )
-        proc = Started(spec.executable, popen, log)
-        self.started.append(proc)
+            proc = Started(spec.executable, popen, log)
+            self.started.append(proc)
         return proc
 
     def check_alive(self, *, except_for: Started | None = None) -> None:
