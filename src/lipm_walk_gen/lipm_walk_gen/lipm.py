@@ -57,21 +57,17 @@ def horner(poly: Poly, t: float) -> float:
     return value
 
 
-def _add(a: Poly, b: Poly, scale: float) -> Poly:
-    n = max(len(a), len(b))
-    return tuple(
-        (a[k] if k < len(a) else 0.0) + scale * (b[k] if k < len(b) else 0.0) for k in range(n)
-    )
-
-
 def particular_solution(zmp: Poly, t_c: float) -> Poly:
-    """P = sum_k T_c^(2k) p^(2k): the CoM motion that a polynomial ZMP drives by itself."""
-    total, term, scale = zmp, zmp, 1.0
-    while len(term) > 2:
-        term = derivative(derivative(term))
-        scale *= t_c * t_c
-        total = _add(total, term, scale)
-    return total
+    """P = sum_k T_c^(2k) p^(2k): the CoM motion that a polynomial ZMP drives by itself.
+
+    The sum is the solution of P = p + T_c^2 P'', coefficient by coefficient
+    P_j = p_j + T_c^2 (j + 1)(j + 2) P_(j+2), solved from the highest power down.
+    """
+    tc2 = t_c * t_c
+    total = list(zmp)
+    for j in range(len(total) - 3, -1, -1):
+        total[j] += tc2 * ((j + 1) * (j + 2)) * total[j + 2]
+    return tuple(total)
 
 
 class AxisMotion:

@@ -29,12 +29,13 @@ margin is taken from a few multiples of ``weight_shift_time``.
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 from math import comb
 
 import numpy as np
 
 from lipm_walk_gen.foot_placement import StepTiming
-from lipm_walk_gen.lipm import AxisMotion, PlanarMotion, Poly, derivative, horner
+from lipm_walk_gen.lipm import AxisMotion, PlanarMotion, Poly, derivative
 from lipm_walk_gen.params import WalkParams
 
 _GRID = np.linspace(0.0, 1.0, 65)
@@ -136,29 +137,36 @@ def capture_foothold(
     return xi_x + math.sin(yaw) * shrink, xi_y - math.cos(yaw) * shrink
 
 
-def _binomial_power(total: float, power: int) -> Poly:
-    """Coefficients of (T - t)^power in t."""
-    return tuple(comb(power, k) * total ** (power - k) * (-1.0) ** k for k in range(power + 1))
+def _rest_axis(x0: float, v0: float, duration: float) -> tuple[float, float]:
+    """(a4, a5) of the CoM path x = c0 tau^4 + c1 tau^5 from (x0, v0) to rest at 0.
 
-
-def _rest_axis(x0: float, v0: float, duration: float, t_c: float) -> Poly:
-    """ZMP p = x - T_c^2 x'' of the CoM path x = c0 tau^4 + c1 tau^5 from (x0, v0) to rest at 0.
-
-    At t = 0 (tau = T): c0 T^4 + c1 T^5 = x0 and -4 c0 T^3 - 5 c1 T^4 = v0 (dtau/dt = -1), so
-    c0 = 5 x0 / T^4 + v0 / T^3 and c1 = -(4 x0 / T^5 + v0 / T^4).
+    With w = tau / T = 1 - t / T, x = a4 w^4 + a5 w^5 (a4 = c0 T^4, a5 = c1 T^5). At t = 0
+    (w = 1): a4 + a5 = x0 and -(4 a4 + 5 a5) / T = v0 (dw/dt = -1 / T), so a4 = 5 x0 + v0 T
+    and a5 = -(4 x0 + v0 T).
     """
-    t = duration
-    c0 = 5.0 * x0 / t**4 + v0 / t**3
-    c1 = -(4.0 * x0 / t**5 + v0 / t**4)
-    quartic, quintic = _binomial_power(t, 4), _binomial_power(t, 5)
-    com = tuple(float(c0 * a + c1 * b) for a, b in zip((*quartic, 0.0), quintic, strict=True))
-    acc = derivative(derivative(com))
+    return 5.0 * x0 + v0 * duration, -(4.0 * x0 + v0 * duration)
+
+
+def _rest_zmp(a4: float, a5: float, duration: float, t_c: float) -> Poly:
+    """ZMP p = x - T_c^2 x'' of x = a4 w^4 + a5 w^5 (w = 1 - t / T), ascending powers of t.
+
+    The k-th coefficient of w^n is binom(n, k) (-1 / T)^k; x'' = (12 a4 w^2 + 20 a5 w^3) / T^2.
+    """
+    q = -1.0 / duration
+    com = [(comb(4, k) * a4 + comb(5, k) * a5) * q**k for k in range(5)]
+    com.append(a5 * q**5)
+    acc = derivative(derivative(tuple(com)))
     return tuple(c - t_c * t_c * (acc[k] if k < len(acc) else 0.0) for k, c in enumerate(com))
 
 
-def _excess(poly: Poly, duration: float, bounds: tuple[float, float]) -> float:
-    values = horner(poly, _GRID * duration)  # Horner on the whole grid at once
-    return float(max(np.max(values - bounds[1]), np.max(bounds[0] - values)))
+@lru_cache(maxsize=16)
+def _rest_shapes(duration: float, t_c: float) -> np.ndarray:
+    """(2, grid): the rest ZMP on the grid u = t / T per unit a4 (row 0) and a5 (row 1).
+
+    With w = 1 - u: w^4 - (T_c / T)^2 12 w^2 and w^5 - (T_c / T)^2 20 w^3.
+    """
+    w, r = 1.0 - _GRID, (t_c / duration) ** 2
+    return np.array((w**4 - r * 12.0 * w**2, w**5 - r * 20.0 * w**3))
 
 
 def rest_motion(
@@ -170,24 +178,32 @@ def rest_motion(
     timing: StepTiming,
     params: WalkParams,
 ) -> PlanarMotion:
-    """The final weight shift: from (com, velocity) to rest at ``midpoint`` (feet at ``yaw``)."""
+    """The final weight shift: from (com, velocity) to rest at ``midpoint`` (feet at ``yaw``).
+
+    A duration is kept if the ZMP stays inside the bounds at every grid point (both axes'
+    ZMP on the grid in one product: the (a4, a5) of each axis times ``_rest_shapes``), else
+    the one that exceeds them least.
+    """
     c, s = math.cos(yaw), math.sin(yaw)
     rx, ry = com[0] - midpoint[0], com[1] - midpoint[1]
     x0, y0 = c * rx + s * ry, -s * rx + c * ry
     vx, vy = c * velocity[0] + s * velocity[1], -s * velocity[0] + c * velocity[1]
-    bx, by = _bounds(params)
-    best: tuple[float, float, Poly, Poly] | None = None
+    (low_x, high_x), (low_y, high_y) = _bounds(params)
+    high, low = np.array(((high_x,), (high_y,))), np.array(((low_x,), (low_y,)))
+    best: tuple[float, float, np.ndarray] | None = None
     for factor in REST_DURATION_FACTORS:
         duration = factor * params.weight_shift_time
-        px = _rest_axis(x0, vx, duration, timing.t_c)
-        py = _rest_axis(y0, vy, duration, timing.t_c)
-        excess = max(_excess(px, duration, bx), _excess(py, duration, by))
+        coefficients = np.array((_rest_axis(x0, vx, duration), _rest_axis(y0, vy, duration)))
+        zmp = coefficients @ _rest_shapes(duration, timing.t_c)
+        excess = float(max((zmp - high).max(), (low - zmp).max()))
         if best is None or excess < best[0]:
-            best = (excess, duration, px, py)
+            best = (excess, duration, coefficients)
         if excess <= 0.0:
             break
     assert best is not None
-    _, duration, px, py = best
+    _, duration, ((ax4, ax5), (ay4, ay5)) = best
+    px = _rest_zmp(float(ax4), float(ax5), duration, timing.t_c)
+    py = _rest_zmp(float(ay4), float(ay5), duration, timing.t_c)
     wx, wy = _to_world(px, py, midpoint, yaw)
     return PlanarMotion.from_state(t0, duration, wx, wy, com, velocity, timing.t_c)
 
