@@ -36,6 +36,9 @@ import numpy as np
 
 from lipm_walk_gen.lipm import support_transition
 
+State = tuple[float, float, float, float]
+"""(x, y, vx, vy) relative to a support ankle, along the axes of that foot."""
+
 
 @dataclass(frozen=True)
 class StepTiming:
@@ -142,7 +145,7 @@ def periodic_end_states(
     step_a: tuple[float, float, float],
     step_b: tuple[float, float, float],
     timing: StepTiming,
-) -> tuple[np.ndarray, np.ndarray]:
+) -> tuple[State, State]:
     """Two-step fixed point of a gait alternating steps a and b (sideways and turning gaits).
 
     Returns (s_a, s_b): the end-of-single-support states on the foothold that step a places
@@ -181,17 +184,14 @@ def periodic_end_states(
     # s_b = M_b s_a + c_b.
     pb = rot_b * (p00 * pa + p01 * wa) + cp_b
     wb = rot_b * (p10 * pa + p11 * wa) + cw_b
-    return (
-        np.array((pa.real, pa.imag, wa.real, wa.imag)),
-        np.array((pb.real, pb.imag, wb.real, wb.imag)),
-    )
+    return (pa.real, pa.imag, wa.real, wa.imag), (pb.real, pb.imag, wb.real, wb.imag)
 
 
 def foothold(
     com: tuple[float, float],
     velocity: tuple[float, float],
     yaw: float,
-    desired: np.ndarray,
+    desired: State,
     timing: StepTiming,
     a: float,
     b: float,
@@ -204,6 +204,6 @@ def foothold(
     """
     c, s = math.cos(yaw), math.sin(yaw)
     vx, vy = c * velocity[0] + s * velocity[1], -s * velocity[0] + c * velocity[1]
-    xi = foothold_offset(float(desired[0]), float(desired[2]), vx, timing, a, b)
-    yi = foothold_offset(float(desired[1]), float(desired[3]), vy, timing, a, b)
+    xi = foothold_offset(desired[0], desired[2], vx, timing, a, b)
+    yi = foothold_offset(desired[1], desired[3], vy, timing, a, b)
     return com[0] - (c * xi - s * yi), com[1] - (s * xi + c * yi)

@@ -28,7 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lipm_walk_gen.foot_placement import StepTiming, foothold, periodic_end_states
+from lipm_walk_gen.foot_placement import State, StepTiming, foothold, periodic_end_states
 from lipm_walk_gen.lipm import PlanarMotion
 from lipm_walk_gen.params import WalkParams
 from lipm_walk_gen.pattern import (
@@ -102,7 +102,7 @@ class WalkGenerator:
         self.rejected_commands = 0
         self.clamped_commands = 0
         self._command = StepCommand(walk=False)
-        self._desired: tuple[StepCommand, dict[int, np.ndarray]] | None = None
+        self._desired: tuple[StepCommand, dict[int, State]] | None = None
         half = 0.5 * params.step_width
         self._feet: dict[int, Pose2] = {LEFT: (0.0, half, 0.0), RIGHT: (0.0, -half, 0.0)}
         self._foot_poses = {side: self._foot_pose(pose) for side, pose in self._feet.items()}
@@ -221,7 +221,7 @@ class WalkGenerator:
         )
         return _Phase(motion, SUPPORT_DOUBLE)
 
-    def _desired_states(self) -> dict[int, np.ndarray]:
+    def _desired_states(self) -> dict[int, State]:
         """End-of-single-support state of the periodic gait, per side, for the command."""
         command = self._command
         if self._desired is None or self._desired[0] != command:

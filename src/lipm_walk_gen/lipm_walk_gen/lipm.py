@@ -102,10 +102,11 @@ class AxisMotion:
 class PlanarMotion:
     """Both horizontal axes of one phase: t0 (pattern clock), duration, x and y motions."""
 
-    __slots__ = ("duration", "t0", "x", "y")
+    __slots__ = ("_end", "duration", "t0", "x", "y")
 
     def __init__(self, t0: float, duration: float, x: AxisMotion, y: AxisMotion) -> None:
         self.t0, self.duration, self.x, self.y = t0, duration, x, y
+        self._end: tuple[tuple[float, float], tuple[float, float]] | None = None
 
     @classmethod
     def from_state(
@@ -127,7 +128,10 @@ class PlanarMotion:
         )
 
     def end_state(self) -> tuple[tuple[float, float], tuple[float, float]]:
-        """((x, y), (vx, vy)) at the end of the phase."""
-        x = self.x.state(self.duration)
-        y = self.y.state(self.duration)
-        return (x[0], y[0]), (x[1], y[1])
+        """((x, y), (vx, vy)) at the end of the phase (computed once: the foothold choice and
+        the touch-down both need it)."""
+        if self._end is None:
+            x = self.x.state(self.duration)
+            y = self.y.state(self.duration)
+            self._end = (x[0], y[0]), (x[1], y[1])
+        return self._end
