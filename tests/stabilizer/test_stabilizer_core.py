@@ -18,9 +18,10 @@ from stabilizer_walks import (
     paper_like_steps,
 )
 
-from lipm_stabilizer.feedforward import FeedForward, left_share
+from lipm_stabilizer.feedforward import SUPPORT_LEFT, SUPPORT_RIGHT, FeedForward, left_share
 from lipm_stabilizer.params import SPECS, StabilizerParams
 from lipm_stabilizer.stabilizer import Output, Stabilizer, Target
+from lipm_stabilizer.stepping import StepAdjustment, capture_point_error
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -420,3 +421,97 @@ def test_measured_zmp_from_foot_wrenches() -> None:
     expected = 0.5 * (soles[0] + soles[1]) + np.array([0.005, 0.0, 0.0])
     assert out.measured_zmp is not None
     assert np.allclose(out.measured_zmp[:2], expected[:2], atol=2e-4)
+
+
+# ---- push recovery by stepping --------------------------------------------------------------
+def test_capture_point_error_signs() -> None:
+    h, g = 0.85, 9.81
+    omega = np.sqrt(g / h)
+    lean_left = capture_point_error(np.array([-0.02, 0.0]), np.array([-0.1, 0.0]), h, g)
+    assert lean_left[1] == pytest.approx(h * (0.02 + 0.1 / omega)) and lean_left[0] == 0.0
+    forward = capture_point_error(np.array([0.0, 0.03]), np.zeros(2), h, g)
+    assert forward[0] == pytest.approx(h * 0.03) and forward[1] == 0.0
+
+
+def _swing_left(law: StepAdjustment, tilt_x: float, seconds: float, yaw: float = 0.0,
+                loaded: bool = False, tilt_y: float = 0.0) -> list[np.ndarray]:
+    """Right support (the left foot swings) with the body leaning by (tilt_x, tilt_y)."""
+    path = []
+    for _ in range(round(seconds / DT)):
+        offsets = law.update(SUPPORT_RIGHT, np.array([tilt_x, tilt_y]), np.zeros(2), 0.85, yaw,
+                             {"left": loaded, "right": True}, DT)
+        path.append(offsets["left"].copy())
+        assert not offsets["right"].any()  # the support foot never moves
+    return path
+
+
+def test_swing_foot_steps_out_toward_the_capture_point_bounded_and_never_inward() -> None:
+    gain, deadband, limit = 1.5, 0.02, 0.12
+    law = StepAdjustment(gain, deadband, limit, 20.0, 9.81)
+    # leaning 3 deg toward +y: e_y = 0.85 * 0.052 = 44 mm, goal 1.5 (44 - 20) mm outward (+y)
+    path = np.array(_swing_left(law, -np.radians(3.0), 0.6))
+    goal = gain * (0.85 * np.radians(3.0) - deadband)
+    assert path[-1] == pytest.approx([0.0, goal], abs=1e-3)
+    assert np.all(np.diff(path[:, 1]) >= -1e-12)  # critically damped: no overshoot
+    assert np.abs(np.diff(path[:, 1])).max() < 0.02 * 20.0 * DT * 2  # starts at rest, smooth
+    # a huge lean: bounded by the limit
+    path = np.array(_swing_left(law, -0.3, 1.0))
+    assert np.linalg.norm(path, axis=1).max() <= limit + 1e-9
+    # leaning toward the support foot (-y): the left foot is never put inward; it goes back
+    path = np.array(_swing_left(law, 0.3, 1.0))
+    assert np.all(path[:, 1] >= -1e-12) and abs(path[-1, 1]) < 1e-3
+    # inside the dead zone nothing moves
+    quiet = StepAdjustment(gain, deadband, limit, 20.0, 9.81)
+    assert not np.any(_swing_left(quiet, -0.01, 0.5))
+    # outward is the support foot's lateral axis: a support sole turned by 90 deg (facing +y,
+    # its left is -x): a lean toward +y is now sagittal and moves nothing, one toward -x does
+    turned = StepAdjustment(gain, deadband, limit, 20.0, 9.81)
+    assert not np.any(_swing_left(turned, -0.3, 0.5, yaw=np.pi / 2))
+    path = np.array(_swing_left(turned, 0.0, 1.0, yaw=np.pi / 2, tilt_y=-0.3))
+    assert path[-1] == pytest.approx([-limit, 0.0], abs=1e-3)
+
+
+def test_landing_offset_is_held_in_contact_and_blended_out_in_the_next_swing() -> None:
+    law = StepAdjustment(1.5, 0.02, 0.12, 20.0, 9.81)
+    landed = _swing_left(law, -0.1, 0.6)[-1]
+    assert landed[1] > 0.05
+    # touch-down (measured load) and the left foot's support phase: held exactly
+    held = _swing_left(law, -0.1, 0.2, loaded=True)
+    for _ in range(100):
+        law.update(SUPPORT_LEFT, np.zeros(2), np.zeros(2), 0.85, 0.0, {"left": True}, DT)
+    assert np.array_equal(held[-1], landed) and np.array_equal(law.offset["left"], landed)
+    # the next swing, upright again: back to the planned foothold
+    back = np.array(_swing_left(law, 0.0, 0.7))
+    assert np.linalg.norm(back[-1]) < 1e-3 and np.abs(np.diff(back[:, 1])).max() < 0.01
+
+
+def test_stabilizer_moves_the_swing_sole_out_and_the_walk_with_it() -> None:
+    """A lean toward the swing foot's side during its swing, in the full stabilizer: the swing
+    sole target moves outward by the landing offset, the support sole stays put, the CoM
+    target moves by its share; no sensors: no offset (pure IK)."""
+    walk = SyntheticWalk(paper_like_steps())
+    stab, plain = make(), make()
+    r = stab.robot
+    m, data = r.full, r.full.createData()
+    lean = pin.exp3(np.array([-0.05, 0.0, 0.0]))  # toward +y
+    seen = False
+    for k in range(round(2.4 / DT)):
+        t = walk.target(k * DT)
+        if t.support != 0:
+            swing = "left" if t.support == 2 else "right"
+            sign = 1.0 if swing == "left" else -1.0
+            # lean toward the swinging foot's side
+            tilt = pin.exp3(np.array([-0.05 * sign, 0.0, 0.0]))
+        else:
+            tilt = lean
+        stab.set_imu(t.stamp, _imu_quat(stab, tilt), np.zeros(3))
+        out, ref = stab.update(t), plain.update(t)
+        assert not ref.diagnostics["step_offset_left"].any()
+        if t.support == 2 and t.left_foot[0][2] > 0.02:  # the left foot in the air
+            offset = out.diagnostics["step_offset_left"]
+            pin.framesForwardKinematics(m, data, full_q(out))
+            sole = data.oMf[r.left_frame_full].translation
+            assert np.allclose(sole[:2], t.left_foot[0][:2] + offset, atol=2e-3)
+            assert offset[1] >= 0.0 and np.linalg.norm(offset) <= stab.params.step_adjust_limit
+            seen = seen or offset[1] > 0.01
+    assert seen

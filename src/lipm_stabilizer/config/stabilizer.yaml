@@ -11,7 +11,7 @@ stabilizer:
     rate: 200.0  # tick rate of the walk targets [Hz] (nominal dt = 1/rate)
     sensor_timeout: 0.05  # IMU / wrench data older than this (vs the target stamp) is ignored [s]
     inclination_gain: 0.3  # body inclination control: sole rotation per rad of base tilt (0 = off)
-    inclination_rate_gain: 0.0  # body inclination control: sole rotation per rad/s of base tilt rate [s]
+    inclination_rate_gain: 0.05  # body inclination control: sole rotation per rad/s of base tilt rate [s]
     inclination_time_constant: 0.05  # first-order lag of the sole correction; it leaks to zero with it [s]
     inclination_limit: 0.1  # bound on the sole correction angle [rad]
     zmp_feedback_frequency: 1.0  # ZMP feedback: closed-loop natural frequency of the CoM tracking error (0 = off) [rad/s]
@@ -19,6 +19,10 @@ stabilizer:
     zmp_feedback_leak: 0.1  # ZMP feedback: pull of the torso offset back to zero, relative to the error gain; a constant ZMP error is reduced to leak / (1 + leak) of itself
     zmp_feedback_limit: 0.04  # bound on the horizontal torso (CoM) offset [m]
     zmp_feedback_time_constant: 2.0  # ZMP feedback: time constant over which the measured ZMP corrects the CoM error estimated from the body tilt [s]
+    step_adjust_gain: 1.5  # push recovery by stepping: outward landing offset of the swing foot per m of lateral capture-point error estimated from the body tilt and tilt rate (0 = off)
+    step_adjust_deadband: 0.02  # lateral capture-point error [m] below which footholds stay where planned (the offset grows with the error beyond it)
+    step_adjust_limit: 0.12  # bound on the outward landing offset of a foot [m]
+    step_adjust_frequency: 20.0  # natural frequency of the landing offset's critically damped response while the foot swings [rad/s]
     min_contact_force: 50.0  # vertical force below which a foot (or both) gives no measured ZMP [N]
     ik_max_iterations: 3  # Newton steps per tick (warm-started)
     ik_initial_iterations: 50  # Newton steps on the first tick, from the reference posture

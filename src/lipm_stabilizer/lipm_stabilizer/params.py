@@ -64,7 +64,7 @@ SPECS: tuple[ParamSpec, ...] = (
     ),
     ParamSpec(
         "inclination_rate_gain",
-        0.0,
+        0.05,
         "body inclination control: sole rotation per rad/s of base tilt rate [s]",
         low=0.0,
         high=1.0,
@@ -110,6 +110,37 @@ SPECS: tuple[ParamSpec, ...] = (
         "ZMP feedback: time constant over which the measured ZMP corrects the CoM error "
         "estimated from the body tilt [s]",
         low=0.01,
+        high=100.0,
+    ),
+    ParamSpec(
+        "step_adjust_gain",
+        1.5,
+        "push recovery by stepping: outward landing offset of the swing foot per m of lateral "
+        "capture-point error estimated from the body tilt and tilt rate (0 = off)",
+        low=0.0,
+        high=3.0,
+    ),
+    ParamSpec(
+        "step_adjust_deadband",
+        0.02,
+        "lateral capture-point error [m] below which footholds stay where planned (the "
+        "offset grows with the error beyond it)",
+        low=0.0,
+        high=0.5,
+    ),
+    ParamSpec(
+        "step_adjust_limit",
+        0.12,
+        "bound on the outward landing offset of a foot [m]",
+        low=0.0,
+        high=0.3,
+    ),
+    ParamSpec(
+        "step_adjust_frequency",
+        20.0,
+        "natural frequency of the landing offset's critically damped response while the "
+        "foot swings [rad/s]",
+        low=0.1,
         high=100.0,
     ),
     ParamSpec(
@@ -209,6 +240,10 @@ class StabilizerParams:
     zmp_feedback_leak: float
     zmp_feedback_limit: float
     zmp_feedback_time_constant: float
+    step_adjust_gain: float
+    step_adjust_deadband: float
+    step_adjust_limit: float
+    step_adjust_frequency: float
     min_contact_force: float
     ik_max_iterations: int
     ik_initial_iterations: int
@@ -240,6 +275,11 @@ class StabilizerParams:
             raise ValueError(
                 "zmp_feedback_frequency x damping too high for the rate (2 zeta omega dt must "
                 "stay below 0.5)"
+            )
+        if v["step_adjust_frequency"] * 2.0 / v["rate"] > 0.5:
+            raise ValueError(
+                "step_adjust_frequency too high for the rate (2 frequency / rate must stay "
+                "below 0.5)"
             )
         if v["inclination_time_constant"] < 1.0 / v["rate"]:
             raise ValueError("inclination_time_constant must be at least one tick (1/rate)")

@@ -17,10 +17,11 @@ import numpy as np
 import pinocchio as pin
 
 from .feedback import InclinationControl, WorldWrench, ZmpFeedback, tilt_of, zmp_from_wrenches
-from .feedforward import SUPPORT_LEFT, SUPPORT_RIGHT, FeedForward, FeedForwardResult
+from .feedforward import SUPPORT_LEFT, SUPPORT_RIGHT, FeedForward, FeedForwardResult, load_shares
 from .ik import IKSettings, WholeBodyIK
 from .params import StabilizerParams
 from .robot_model import RobotModel, load_robot, resolve_robot_files
+from .stepping import StepAdjustment
 from .vec3 import cross, finite
 
 SIDES = ("left", "right")
@@ -183,6 +184,13 @@ class Stabilizer:
             p.zmp_feedback_limit,
             p.zmp_feedback_time_constant,
         )
+        self._stepping = StepAdjustment(
+            p.step_adjust_gain,
+            p.step_adjust_deadband,
+            p.step_adjust_limit,
+            p.step_adjust_frequency,
+            float(np.linalg.norm(r.full.gravity.linear)),
+        )
         data = r.full.createData()
         pin.framesForwardKinematics(r.full, data, r.q_ref_full)
         imu_id = r.frame_id(p.imu_frame)
@@ -238,29 +246,34 @@ class Stabilizer:
     def _fresh(self, stamp: float, sample_stamp: float) -> bool:
         return stamp - sample_stamp <= self.params.sensor_timeout
 
-    def _zmps(self, stamp: float) -> tuple[np.ndarray | None, np.ndarray | None]:
+    def _zmps(
+        self, stamp: float
+    ) -> tuple[np.ndarray | None, np.ndarray | None, dict[str, bool]]:
         """Measured ZMP (from the fresh foot wrenches) and the ZMP of the contact wrenches the
         previous output's feed-forward assumed, both placed with that output's FK; None
-        without fresh wrenches."""
+        without fresh wrenches. Third: per foot with a fresh wrench, whether its vertical
+        force is at least ``min_contact_force``."""
         fresh = [w for w in self._wrench.values() if self._fresh(stamp, w.stamp)]
         ff = self._ff_prev
         if not fresh or ff is None:
-            return None, None
+            return None, None, {}
         soles = {s: self._ff.placement(f).translation.tolist() for s, f in self._sole_frame.items()}
         world = []
+        loaded: dict[str, bool] = {}
         for w in fresh:
             oMs = self._ff.placement(w.frame_id)
             rot = oMs.rotation
             force = (rot @ w.force).tolist()
             moment = rot @ w.torque + cross(oMs.translation.tolist(), force)
             world.append(WorldWrench(force, moment.tolist(), soles[w.side][2]))
+            loaded[w.side] = force[2] >= self.params.min_contact_force
         planned = []
         for side, w in zip(SIDES, (ff.left_wrench, ff.right_wrench), strict=True):
             force = w[:3].tolist()
             moment = w[3:] + cross(soles[side], force)
             planned.append(WorldWrench(force, moment.tolist(), soles[side][2]))
         limit = self.params.min_contact_force
-        return zmp_from_wrenches(world, limit), zmp_from_wrenches(planned, limit)
+        return zmp_from_wrenches(world, limit), zmp_from_wrenches(planned, limit), loaded
 
     # ---- per tick -----------------------------------------------------------------------------
     def _dt(self, stamp: float) -> float:
@@ -268,8 +281,16 @@ class Stabilizer:
         step = stamp - prev if prev is not None else 0.0
         return step if 0.0 < step <= 10.0 * self.params.dt else self.params.dt
 
-    def _foot_targets(self, target: Target, theta: np.ndarray, dt: float) -> list[pin.SE3]:
-        """Sole targets, the contacting ones rotated about the reference ZMP by theta."""
+    def _foot_targets(
+        self,
+        target: Target,
+        positions: tuple[np.ndarray, np.ndarray],
+        zmp: np.ndarray,
+        theta: np.ndarray,
+        dt: float,
+    ) -> list[pin.SE3]:
+        """Sole targets at ``positions`` (the plan's, shifted by the landing offsets), the
+        contacting ones rotated about ``zmp`` (the shifted reference ZMP) by theta."""
         ramp = dt / self.params.inclination_time_constant
         weights = self._contact
         for i, contact in enumerate(
@@ -277,11 +298,12 @@ class Stabilizer:
         ):
             weights[i] += min(max(float(contact) - weights[i], -ramp), ramp)
         feet = []
-        for (pos, quat), weight in zip((target.left_foot, target.right_foot), weights, strict=True):
+        quats = (target.left_foot[1], target.right_foot[1])
+        for pos, quat, weight in zip(positions, quats, weights, strict=True):
             rot = _rotation(quat)
             if weight > 0.0 and theta.any():
                 tilt = pin.exp3(np.array([theta[0], theta[1], 0.0]) * weight)
-                pos = target.zmp + tilt @ (pos - target.zmp)
+                pos = zmp + tilt @ (pos - zmp)
                 rot = tilt @ rot
             feet.append(pin.SE3(rot, pos))
         return feet
@@ -298,12 +320,35 @@ class Stabilizer:
         if imu is not None and self._fresh(target.stamp, imu.stamp):
             tilt, tilt_rate = tilt_of(imu.base_rotation, base_rot), imu.angular_velocity[:2]
         theta = self._inclination.update(tilt, tilt_rate, dt)
-        zmp, planned = self._zmps(target.stamp)
+        zmp, planned, loaded = self._zmps(target.stamp)
         error = None if zmp is None or planned is None else (zmp - planned)[:2]
-        offset = self._zmp.update(error, tilt, target.com[2] - target.zmp[2], dt)
+        height = target.com[2] - target.zmp[2]
+        offset = self._zmp.update(error, tilt, height, dt)
 
-        left, right = self._foot_targets(target, theta, dt)
-        com = target.com
+        feet = (target.left_foot[0], target.right_foot[0])
+        ref_zmp, com = target.zmp, target.com
+        stepping = self._stepping
+        on_right = target.support == SUPPORT_RIGHT
+        support_rot = _rotation(target.right_foot[1] if on_right else target.left_foot[1])
+        steps = stepping.update(
+            target.support,
+            tilt,
+            tilt_rate,
+            height,
+            math.atan2(support_rot[1, 0], support_rot[0, 0]),
+            loaded,
+            dt,
+        )
+        if stepping.active():
+            shares = load_shares(target.support, target.zmp, feet[0], feet[1])
+            zmp_shift, com_shift = stepping.shifts(shares, target.com, feet[0], feet[1])
+            feet = tuple(
+                pos + np.array((o[0], o[1], 0.0))
+                for pos, o in zip(feet, (steps["left"], steps["right"]), strict=True)
+            )
+            ref_zmp = ref_zmp + np.array((zmp_shift[0], zmp_shift[1], 0.0))
+            com = com + np.array((com_shift[0], com_shift[1], 0.0))
+        left, right = self._foot_targets(target, feet, ref_zmp, theta, dt)
         com_acc = target.com_acceleration
         if offset.any():
             com = com + np.array([offset[0], offset[1], 0.0])
@@ -321,7 +366,7 @@ class Stabilizer:
             v = pin.difference(r.reduced, self._q_prev, q) / dt
             a = (v - self._v_prev) / dt
         q_full, v_full = r.full_q(q), r.full_v(v)
-        ff = self._ff.compute(q_full, v_full, r.full_v(a), target.support, target.zmp, com_acc)
+        ff = self._ff.compute(q_full, v_full, r.full_v(a), target.support, ref_zmp, com_acc)
         self._q_prev, self._v_prev, self._ff_prev = q, v, ff
         self._stamp_prev = target.stamp
         self.unreachable_ticks += res.unreachable
@@ -340,6 +385,9 @@ class Stabilizer:
             "rejected_wrench": self.rejected_wrench,
             "inclination_correction": theta.copy(),
             "com_offset": offset.copy(),
+            "step_offset_left": steps["left"].copy(),
+            "step_offset_right": steps["right"].copy(),
+            "capture_point_error": stepping.error.copy(),
             "worst_effort_ratio": ff.worst_effort_ratio,
             "effort_clipped": ff.effort_clipped,
             "dynamics_residual": ff.base_residual,
