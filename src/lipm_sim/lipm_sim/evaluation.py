@@ -9,8 +9,8 @@ All horizontal quantities are taken in the floor's own plane (the tilted one on 
   ``LOADED`` of the weight, the sole's largest displacement from where it was first loaded and
   its largest angle to the floor (largest over stances).
 - ZMP margin: in single support (per plan), the contact ZMP's distance inside the support
-  polygon (convex hull of the soles in contact); the share of those ticks with at least
-  ``MARGIN``.
+  polygon (convex hull of the soles in contact; none in contact: outside); the share of those
+  ticks with at least ``MARGIN``.
 - RMS: contact ZMP vs reference ZMP, base tilt from vertical, CoM vs planned CoM (horizontal),
   and the stabilizer's sensor-based ZMP vs the contact ZMP (a check of the sensor read-out).
 """
@@ -140,6 +140,9 @@ def evaluate(
             for s in SIDES
             if loads[s][k] >= CONTACT * weight
         ]
+        if not corners:  # a contact ZMP from a grazing touch: no support polygon to be inside
+            margins.append(-math.inf)
+            continue
         margins.append(_polygon_margin(flat(zmp[k][None])[0], flat(np.vstack(corners))))
     margins_arr = np.array(margins)
 

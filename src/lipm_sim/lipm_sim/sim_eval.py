@@ -22,7 +22,7 @@ from .experiments import (
     straight_walk,
 )
 
-PUSHES = [10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 80.0, 100.0]  # [N s]
+PUSHES = [10.0, 20.0, 30.0, 35.0, 40.0, 45.0, 50.0, 60.0, 80.0, 100.0]  # [N s]
 
 
 def _mm(x: float) -> str:
