@@ -16,6 +16,7 @@ With tau = (t - t0) / T_s in [0, 1]:
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 
 import numpy as np
 
@@ -50,9 +51,22 @@ _INNER_BLEND, _INNER_BUMP = _blend(_INNER_TAU), _bump(_INNER_TAU)
 _INNER_MARGIN = DETOUR_MARGIN * _INNER_BUMP
 _INNER_S_FIRST, _INNER_S_LAST = float(_INNER_BLEND[0]), float(_INNER_BLEND[-1])
 _INNER_ZERO, _INNER_ONE = np.zeros_like(_INNER_TAU), np.ones_like(_INNER_TAU)
-_INNER_FLOATS = tuple(
-    zip(_INNER_BLEND.tolist(), _INNER_BUMP.tolist(), _INNER_MARGIN.tolist(), strict=True)
-)
+_INNER_INDEX = np.arange(_INNER_TAU.size)
+_INNER_FLOATS = tuple(zip(_INNER_BLEND.tolist(), _INNER_BUMP.tolist(), strict=True))
+
+
+@lru_cache(maxsize=8)
+def _needs(separation: float) -> tuple[np.ndarray, list[float]]:
+    """The separation plus margin wanted at each inner point, as an array and as floats."""
+    need = separation + _INNER_MARGIN
+    return need, need.tolist()
+
+
+@lru_cache(maxsize=8)
+def _extent_sums(hl: float, hw: float) -> np.ndarray:
+    """(4, 2): times (1 + |cos psi|, |sin psi|), the sums of the half-extents of two L x W
+    soles turned by psi on the long and lateral axes of one of them, then of the other."""
+    return np.array(((hl, hw), (hw, hl), (hl, hw), (hw, hl)))
 
 
 class SwingTrajectory:
@@ -109,26 +123,20 @@ class SwingTrajectory:
         found = self._clearance_bound(support, length, width, separation)
         if found is None:
             return
-        bound, slopes = found
+        active, need = found
         sx, sy, syaw = support
         ox, oy = self._outward
-        need = (separation + _INNER_MARGIN).tolist()
-        slopes = slopes.tolist()
-        # Points whose bound clears and cannot drop (slope >= 0) are done for good.
-        active = {
-            k: (low, rate) for k, (low, rate) in enumerate(zip(bound.tolist(), slopes, strict=True))
-            if low < need[k] or rate < 0.0
-        }
         for _ in range(4):
             candidates = sorted(
-                ((need[k] - low) / _INNER_FLOATS[k][1], k)
-                for k, (low, _) in active.items() if low < need[k]
+                (((need[k] - low) / _INNER_FLOATS[k][1], k)
+                 for k, (low, _) in active.items() if low < need[k]),
+                reverse=True,
             )
             grow = 0.0
-            for most, k in reversed(candidates):
+            for most, k in candidates:
                 if most <= grow:
                     break
-                s, bump, _ = _INNER_FLOATS[k]
+                s, bump = _INNER_FLOATS[k]
                 px, py, pyaw = self._path(s, bump)
                 gap, nx, ny = rectangle_gap(px, py, pyaw, sx, sy, syaw, length, width)
                 active[k] = (gap, bump * (nx * ox + ny * oy))
@@ -138,60 +146,68 @@ class SwingTrajectory:
             if grow == 0.0:
                 return
             self._detour += grow
-            moved = ((k, low + grow * rate, rate) for k, (low, rate) in active.items())
-            active = {k: (low, rate) for k, low, rate in moved if low < need[k] or rate < 0.0}
+            active = {
+                k: (moved, rate) for k, (low, rate) in active.items()
+                if (moved := low + grow * rate) < need[k] or rate < 0.0
+            }
 
     def _clearance_bound(
         self, support: Pose2, length: float, width: float, separation: float
-    ) -> tuple[np.ndarray, np.ndarray] | None:
+    ) -> tuple[dict[int, tuple[float, float]], list[float]] | None:
         """None if the straight path keeps every inner check point clear, else the cheap bound.
 
-        Works in the support foot's frame, where the path without detour is affine in the
-        blend value s: centre (u, v) = (u0, v0) + s (u1 - u0, v1 - v0) and relative yaw
-        psi0 + s dyaw. Three tests, cheapest first, each sufficient for the next:
+        Works in the support foot's frame, mirrored for a right swing foot so that outward is
+        +y, where the path without detour is affine in the blend value s: centre (u, v) =
+        (u0, v0) + s (u1 - u0, v1 - v0) and relative yaw psi0 + s dyaw. Three tests, cheapest
+        first, each sufficient for the next:
         1. closed form on the support sole's lateral axis: the sole's lateral reach
            (L/2)|sin psi| + (W/2)|cos psi| grows with |psi| up to atan(L / W), so on the
            swing's psi range it is largest at an end; the offset is affine in s, smallest at
            the first or last inner point; the margin is at most 1 x DETOUR_MARGIN;
         2. the same axis at every inner point;
         3. ``separation_lower_bound`` (the four edge axes; same bound, computed in this frame).
-        If all fail, returns that bound per inner point and, as a lower bound of its growth
-        per unit of detour, sign(p) bump (axis . outward) of its best axis, p the projection
-        on it (the outward axis is the support frame's +-y: the dot products are exact).
+        If all fail, returns the points not known to stay clear as {k: (value, slope)}, and
+        the separation plus margin wanted at each inner point. (value, slope): that bound and,
+        as a lower bound of its growth per unit of detour, sign(p) bump (axis . outward) of its
+        best axis, p the projection on it (the outward axis is this frame's +y: the dot
+        products are exact); a point whose bound clears with a slope >= 0 stays clear.
         """
         c, s = math.cos(support[2]), math.sin(support[2])
         side = self._outward[0] * -s + self._outward[1] * c  # +1 left swing foot, -1 right
         rx0, ry0 = self.start[0] - support[0], self.start[1] - support[1]
         rx1, ry1 = self.end[0] - support[0], self.end[1] - support[1]
-        u0, v0 = c * rx0 + s * ry0, c * ry0 - s * rx0
-        u1, v1 = c * rx1 + s * ry1, c * ry1 - s * rx1
-        psi0 = self.start[2] - support[2]
-        psi1 = psi0 + self._dyaw
+        u0, v0 = c * rx0 + s * ry0, side * (c * ry0 - s * rx0)
+        u1, v1 = c * rx1 + s * ry1, side * (c * ry1 - s * rx1)
+        psi0, dyaw = side * (self.start[2] - support[2]), side * self._dyaw
+        psi1 = psi0 + dyaw
         hl, hw = 0.5 * length, 0.5 * width
         if max(abs(psi0), abs(psi1)) <= math.atan2(hl, hw):
             reach = max(hl * abs(math.sin(a)) + hw * abs(math.cos(a)) for a in (psi0, psi1))
-            lateral = min(side * (v0 + s_k * (v1 - v0)) for s_k in (_INNER_S_FIRST, _INNER_S_LAST))
+            lateral = min(v0 + s_k * (v1 - v0) for s_k in (_INNER_S_FIRST, _INNER_S_LAST))
             if lateral - hw - reach >= separation + DETOUR_MARGIN:
                 return None
-        need = separation + _INNER_MARGIN
-        psi = psi0 + _INNER_BLEND * self._dyaw
+        need, least = _needs(separation)
+        psi = psi0 + _INNER_BLEND * dyaw
         cp, sp = np.cos(psi), np.sin(psi)
-        acp, asp = np.abs(cp), np.abs(sp)
-        across = hl * asp + hw * (1.0 + acp)
+        # Half-extents of the two soles added up on each axis: (along, across, along, across).
+        extents = _extent_sums(hl, hw) @ np.array((np.abs(cp) + 1.0, np.abs(sp)))
         v = v0 + _INNER_BLEND * (v1 - v0)
-        if np.all(side * v - across >= need):
+        if (v - extents[1] >= need).all():
             return None
         u = u0 + _INNER_BLEND * (u1 - u0)
-        along = hl * (1.0 + acp) + hw * asp
         proj = np.array((cp * u + sp * v, cp * v - sp * u, u, v))
-        gaps = np.abs(proj) - np.array((along, across, along, across))
-        best = np.argmax(gaps, axis=0)
-        columns = np.arange(best.size)
-        bound = gaps[best, columns]
-        if np.all(bound >= need):
+        gaps = np.abs(proj) - extents
+        bound = gaps.max(axis=0)
+        if (bound >= need).all():
             return None
-        rate = np.array((sp, cp, _INNER_ZERO, _INNER_ONE))  # axis . outward / side
-        return bound, (side * _INNER_BUMP) * np.sign(proj[best, columns]) * rate[best, columns]
+        rates = np.array((sp, cp, _INNER_ZERO, _INNER_ONE)) * np.sign(proj)  # axis . outward
+        slopes = _INNER_BUMP * rates[gaps.argmax(axis=0), _INNER_INDEX]
+        active = {
+            k: (low, rate)
+            for k, (low, rate) in enumerate(zip(bound.tolist(), slopes.tolist(), strict=True))
+            if low < least[k] or rate < 0.0
+        }
+        return active, least
 
     @property
     def detour(self) -> float:
