@@ -72,7 +72,10 @@ def rectangle_gap(
     ``_separated``); disjoint convex polygons are nearest at a vertex of one of them, so the
     distance is the smallest distance from a corner of either sole to the other, filled,
     rectangle: in that rectangle's frame max(|u| - L/2, 0) and max(|v| - W/2, 0) are the offsets
-    from it. The swing detour's inner loop calls this, where numpy's per-call cost dominates.
+    from it. The widest edge-axis gap is a lower bound of the distance; it is the distance when
+    the corner reaching furthest across that axis lies within the length of the edge (then
+    only that corner is computed). The swing detour's inner loop calls this, where numpy's
+    per-call cost dominates.
     """
     hl, hw = 0.5 * length, 0.5 * width
     rel = yaw_a - yaw_b
@@ -85,11 +88,41 @@ def rectangle_gap(
     ua, va = cr * u + sr * v, cr * v - sr * u
     along = hl * (1.0 + acr) + hw * asr
     across = hl * asr + hw * (1.0 + acr)
-    if max(abs(u) - along, abs(v) - across, abs(ua) - along, abs(va) - across) <= 0.0:
+    gaps = (abs(u) - along, abs(v) - across, abs(ua) - along, abs(va) - across)
+    best = max(gaps)
+    if best <= 0.0:
         return 0.0, 0.0, 0.0
-    best, best_u, best_v, from_b = math.inf, 0.0, 0.0, True
     # Corners of A in B's frame: (u, v) + R(rel)(+-hl, +-hw); corners of B in A's frame:
     # -(ua, va) + R(-rel)(+-hl, +-hw). Each against the +-hl x +-hw rectangle.
+    axis = gaps.index(best)
+    from_b = axis < 2
+    cu, cv, k_s = (u, v, sr) if from_b else (-ua, -va, -sr)
+    # Half-axes of the sole with the corners: (cr hl, k_s hl), (-k_s hw, cr hw); signs of
+    # k_s and cr pick the corner nearest across the gap's axis.
+    s_k, s_c = math.copysign(1.0, k_s), math.copysign(1.0, cr)
+    if axis % 2:  # across the edge: that corner's position along it
+        side = math.copysign(1.0, cv)
+        contact = abs(cu - side * (s_k * cr * hl - s_c * k_s * hw)) <= hl
+        best_u, best_v = 0.0, side * best
+    else:  # along: its position across
+        side = math.copysign(1.0, cu)
+        contact = abs(cv - side * (s_c * k_s * hl - s_k * cr * hw)) <= hw
+        best_u, best_v = side * best, 0.0
+    if not contact:
+        best, best_u, best_v, from_b = _nearest_corner(u, v, ua, va, cr, sr, hl, hw)
+    # (best_u, best_v): from the nearest point of the rectangle to the corner, in its frame.
+    if from_b:  # a corner of A off B: B -> A, rotate by yaw_b
+        return best, (cb * best_u - sb * best_v) / best, (sb * best_u + cb * best_v) / best
+    ca, sa = math.cos(yaw_a), math.sin(yaw_a)  # a corner of B off A: A -> B, reversed
+    return best, -(ca * best_u - sa * best_v) / best, -(sa * best_u + ca * best_v) / best
+
+
+def _nearest_corner(
+    u: float, v: float, ua: float, va: float, cr: float, sr: float, hl: float, hw: float
+) -> tuple[float, float, float, bool]:
+    """(distance, offset u, offset v, True if a corner of A) of the corner of either sole
+    nearest the other (``rectangle_gap``'s frames), every corner computed."""
+    best, best_u, best_v, from_b = math.inf, 0.0, 0.0, True
     for cu, cv, k_s, in_b in ((u, v, sr, True), (-ua, -va, -sr, False)):
         ax, ay, bx, by = cr * hl, k_s * hl, -k_s * hw, cr * hw
         for pu, pv in (
@@ -108,11 +141,7 @@ def rectangle_gap(
                 continue
             if d < best:
                 best, best_u, best_v, from_b = d, math.copysign(ou, pu), math.copysign(ov, pv), in_b
-    # (best_u, best_v): from the nearest point of the rectangle to the corner, in its frame.
-    if from_b:  # a corner of A off B: B -> A, rotate by yaw_b
-        return best, (cb * best_u - sb * best_v) / best, (sb * best_u + cb * best_v) / best
-    ca, sa = math.cos(yaw_a), math.sin(yaw_a)  # a corner of B off A: A -> B, reversed
-    return best, -(ca * best_u - sa * best_v) / best, -(sa * best_u + ca * best_v) / best
+    return best, best_u, best_v, from_b
 
 
 def convex_hull(points: np.ndarray) -> np.ndarray:
