@@ -1,0 +1,70 @@
+"""The plain-float and closed-form shortcuts of the real-time path agree with their references."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from lipm_walk_gen.foot_placement import StepTiming
+from lipm_walk_gen.footprint import rectangle_distance, rectangle_gap
+from lipm_walk_gen.lipm import horner
+from lipm_walk_gen.params import WalkParams
+from lipm_walk_gen.start_stop import REST_DURATION_FACTORS, rest_motion
+
+P = WalkParams.defaults()
+L, W = P.foot_length, P.foot_width
+TIMING = StepTiming(P.single_support_time, P.double_support_time, P.time_constant)
+
+# Relative yaws where corners tie (parallel edges, right angles) and generic ones.
+relative_yaws = st.sampled_from([0.0, 0.5 * math.pi, -0.5 * math.pi, math.pi]) | st.floats(
+    -3.2, 3.2
+)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.floats(-0.45, 0.45), st.floats(-0.45, 0.45), st.floats(-3.2, 3.2), relative_yaws)
+def test_rectangle_gap_is_the_distance_and_its_gradient(
+    x: float, y: float, yaw_b: float, relative: float
+) -> None:
+    yaw_a = yaw_b + relative
+    gap, nx, ny = rectangle_gap(x, y, yaw_a, 0.0, 0.0, yaw_b, L, W)
+    exact = rectangle_distance(np.array([x, y]), np.array(yaw_a), np.zeros(2), np.array(yaw_b),
+                               L, W)
+    assert gap == pytest.approx(float(exact), abs=1e-12)
+    if gap == 0.0:
+        assert (nx, ny) == (0.0, 0.0)
+        return
+    assert math.hypot(nx, ny) == pytest.approx(1.0)
+    # n is a (sub)gradient of the distance under translation of A: a step along n moves the
+    # distance by the step, a step across it by no more than second order.
+    h = 1e-6 * max(gap, 1e-3)
+    ahead = rectangle_gap(x + h * nx, y + h * ny, yaw_a, 0.0, 0.0, yaw_b, L, W)[0]
+    assert ahead - gap == pytest.approx(h, rel=1e-3, abs=1e-12)
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.floats(-0.04, 0.04), st.floats(-0.04, 0.04), st.floats(-0.1, 0.1),
+       st.floats(-0.1, 0.1), st.floats(-3.2, 3.2))
+def test_rest_motion_ends_at_rest_with_the_zmp_inside_the_feet(
+    x0: float, y0: float, vx: float, vy: float, yaw: float
+) -> None:
+    midpoint = (0.3, -0.2)
+    c, s = math.cos(yaw), math.sin(yaw)
+    com = (midpoint[0] + c * x0 - s * y0, midpoint[1] + s * x0 + c * y0)
+    motion = rest_motion(1.0, com, (vx, vy), midpoint, yaw, TIMING, P)
+    assert any(motion.duration == f * P.weight_shift_time for f in REST_DURATION_FACTORS)
+    (ex, ey), (evx, evy) = motion.end_state()
+    assert (ex, ey) == pytest.approx(midpoint, abs=1e-9)
+    assert (evx, evy) == pytest.approx((0.0, 0.0), abs=1e-9)
+    # The ZMP polynomial on the grid, read on the feet's axes, against the hull of the two
+    # soles less the margin.
+    t = np.linspace(0.0, motion.duration, 65)
+    px = np.array([horner(motion.x.zmp, v) for v in t]) - midpoint[0]
+    py = np.array([horner(motion.y.zmp, v) for v in t]) - midpoint[1]
+    margin = 0.1 * min(L, W)
+    assert np.all(np.abs(c * px + s * py) <= 0.5 * L - margin + 1e-9)
+    assert np.all(np.abs(c * py - s * px) <= 0.5 * (P.step_width + W) - margin + 1e-9)
