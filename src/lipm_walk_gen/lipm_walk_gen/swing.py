@@ -44,29 +44,19 @@ def _bump[T: (float, np.ndarray)](tau: T) -> T:
     return 64.0 * lift * lift * lift
 
 
-# The inner check points (bump > 1e-3: the detour can act there) and their blend and bump
-# values, computed once; as arrays for the vectorised bound, as floats for the exact loop.
+# The inner check points (bump > 1e-3: the detour can act there): blend and bump values.
 _INNER_TAU = _CHECKS[_bump(_CHECKS) > 1e-3]
-_INNER_BLEND, _INNER_BUMP = _blend(_INNER_TAU), _bump(_INNER_TAU)
-_INNER_MARGIN = DETOUR_MARGIN * _INNER_BUMP
-_INNER_S_FIRST, _INNER_S_LAST = float(_INNER_BLEND[0]), float(_INNER_BLEND[-1])
-_INNER_ZERO, _INNER_ONE = np.zeros_like(_INNER_TAU), np.ones_like(_INNER_TAU)
-_INNER_INDEX = np.arange(_INNER_TAU.size)
-_INNER_FLOATS = tuple(zip(_INNER_BLEND.tolist(), _INNER_BUMP.tolist(), strict=True))
+_INNER_FLOATS = tuple(
+    zip(_blend(_INNER_TAU).tolist(), _bump(_INNER_TAU).tolist(), strict=True)
+)
+_INNER_S_FIRST, _INNER_S_LAST = _INNER_FLOATS[0][0], _INNER_FLOATS[-1][0]
 
 
 @lru_cache(maxsize=8)
-def _needs(separation: float) -> tuple[np.ndarray, list[float]]:
-    """The separation plus margin wanted at each inner point, as an array and as floats."""
-    need = separation + _INNER_MARGIN
-    return need, need.tolist()
-
-
-@lru_cache(maxsize=8)
-def _extent_sums(hl: float, hw: float) -> np.ndarray:
-    """(4, 2): times (1 + |cos psi|, |sin psi|), the sums of the half-extents of two L x W
-    soles turned by psi on the long and lateral axes of one of them, then of the other."""
-    return np.array(((hl, hw), (hw, hl), (hl, hw), (hw, hl)))
+def _checks(separation: float) -> tuple[tuple[float, float, float], ...]:
+    """(blend, bump, separation + margin) at each inner point: the margin fades in like the
+    detour (DETOUR_MARGIN x bump)."""
+    return tuple((s, bump, separation + DETOUR_MARGIN * bump) for s, bump in _INNER_FLOATS)
 
 
 class SwingTrajectory:
@@ -123,24 +113,25 @@ class SwingTrajectory:
         found = self._clearance_bound(support, length, width, separation)
         if found is None:
             return
-        active, need = found
+        checks = _checks(separation)
         sx, sy, syaw = support
         ox, oy = self._outward
+        active = found
         for _ in range(4):
             candidates = sorted(
-                (((need[k] - low) / _INNER_FLOATS[k][1], k)
-                 for k, (low, _) in active.items() if low < need[k]),
+                (((checks[k][2] - low) / checks[k][1], k)
+                 for k, (low, _) in active.items() if low < checks[k][2]),
                 reverse=True,
             )
             grow = 0.0
             for most, k in candidates:
                 if most <= grow:
                     break
-                s, bump = _INNER_FLOATS[k]
+                s, bump, need = checks[k]
                 px, py, pyaw = self._path(s, bump)
                 gap, nx, ny = rectangle_gap(px, py, pyaw, sx, sy, syaw, length, width)
                 active[k] = (gap, bump * (nx * ox + ny * oy))
-                deficit = need[k] - gap
+                deficit = need - gap
                 if deficit > 0.0 and deficit / bump > grow:
                     grow = deficit / bump
             if grow == 0.0:
@@ -148,29 +139,30 @@ class SwingTrajectory:
             self._detour += grow
             active = {
                 k: (moved, rate) for k, (low, rate) in active.items()
-                if (moved := low + grow * rate) < need[k] or rate < 0.0
+                if (moved := low + grow * rate) < checks[k][2] or rate < 0.0
             }
 
     def _clearance_bound(
         self, support: Pose2, length: float, width: float, separation: float
-    ) -> tuple[dict[int, tuple[float, float]], list[float]] | None:
+    ) -> dict[int, tuple[float, float]] | None:
         """None if the straight path keeps every inner check point clear, else the cheap bound.
 
         Works in the support foot's frame, mirrored for a right swing foot so that outward is
         +y, where the path without detour is affine in the blend value s: centre (u, v) =
-        (u0, v0) + s (u1 - u0, v1 - v0) and relative yaw psi0 + s dyaw. Three tests, cheapest
-        first, each sufficient for the next:
+        (u0, v0) + s (u1 - u0, v1 - v0) and relative yaw psi0 + s dyaw. Cheapest first:
         1. closed form on the support sole's lateral axis: the sole's lateral reach
            (L/2)|sin psi| + (W/2)|cos psi| grows with |psi| up to atan(L / W), so on the
            swing's psi range it is largest at an end; the offset is affine in s, smallest at
            the first or last inner point; the margin is at most 1 x DETOUR_MARGIN;
-        2. the same axis at every inner point;
-        3. ``separation_lower_bound`` (the four edge axes; same bound, computed in this frame).
-        If all fail, returns the points not known to stay clear as {k: (value, slope)}, and
-        the separation plus margin wanted at each inner point. (value, slope): that bound and,
-        as a lower bound of its growth per unit of detour, sign(p) bump (axis . outward) of its
+        2. the same axis at each inner point: the gap v - across grows by the full bump per
+           unit of detour, so a point it clears stays clear;
+        3. at a point it does not clear, ``separation_lower_bound`` (the four edge axes; same
+           bound, computed in this frame).
+        Returns the points not known to stay clear as {k: (value, slope)}: that bound and, as
+        a lower bound of its growth per unit of detour, sign(p) bump (axis . outward) of its
         best axis, p the projection on it (the outward axis is this frame's +y: the dot
-        products are exact); a point whose bound clears with a slope >= 0 stays clear.
+        products are exact); None if every bound clears. Plain floats: on 39 points numpy's
+        per-call cost, high when its code is not in cache, outweighs the loop.
         """
         c, s = math.cos(support[2]), math.sin(support[2])
         side = self._outward[0] * -s + self._outward[1] * c  # +1 left swing foot, -1 right
@@ -186,28 +178,31 @@ class SwingTrajectory:
             lateral = min(v0 + s_k * (v1 - v0) for s_k in (_INNER_S_FIRST, _INNER_S_LAST))
             if lateral - hw - reach >= separation + DETOUR_MARGIN:
                 return None
-        need, least = _needs(separation)
-        psi = psi0 + _INNER_BLEND * dyaw
-        cp, sp = np.cos(psi), np.sin(psi)
-        # Half-extents of the two soles added up on each axis: (along, across, along, across).
-        extents = _extent_sums(hl, hw) @ np.array((np.abs(cp) + 1.0, np.abs(sp)))
-        v = v0 + _INNER_BLEND * (v1 - v0)
-        if (v - extents[1] >= need).all():
-            return None
-        u = u0 + _INNER_BLEND * (u1 - u0)
-        proj = np.array((cp * u + sp * v, cp * v - sp * u, u, v))
-        gaps = np.abs(proj) - extents
-        bound = gaps.max(axis=0)
-        if (bound >= need).all():
-            return None
-        rates = np.array((sp, cp, _INNER_ZERO, _INNER_ONE)) * np.sign(proj)  # axis . outward
-        slopes = _INNER_BUMP * rates[gaps.argmax(axis=0), _INNER_INDEX]
-        active = {
-            k: (low, rate)
-            for k, (low, rate) in enumerate(zip(bound.tolist(), slopes.tolist(), strict=True))
-            if low < least[k] or rate < 0.0
-        }
-        return active, least
+        du, dv = u1 - u0, v1 - v0
+        active: dict[int, tuple[float, float]] = {}
+        short = False
+        for k, (s_k, bump, need) in enumerate(_checks(separation)):
+            psi = psi0 + s_k * dyaw
+            cp, sp = math.cos(psi), math.sin(psi)
+            acp, asp = abs(cp), abs(sp)
+            v = v0 + s_k * dv
+            across = hl * asp + hw * (1.0 + acp)
+            if v - across >= need:
+                continue
+            u = u0 + s_k * du
+            along = hl * (1.0 + acp) + hw * asp
+            p0, p1 = cp * u + sp * v, cp * v - sp * u
+            # (gap, axis . outward times sign(p)) on the swing sole's axes, then the support's.
+            low, rate = max(
+                (abs(p0) - along, math.copysign(sp, p0)),
+                (abs(p1) - across, math.copysign(cp, p1)),
+                (abs(u) - along, 0.0),
+                (abs(v) - across, math.copysign(1.0, v)),
+            )
+            if low < need or rate < 0.0:
+                active[k] = (low, bump * rate)
+                short = short or low < need
+        return active if short else None
 
     @property
     def detour(self) -> float:
