@@ -160,13 +160,34 @@ def _rest_zmp(a4: float, a5: float, duration: float, t_c: float) -> Poly:
 
 
 @lru_cache(maxsize=16)
-def _rest_shapes(duration: float, t_c: float) -> np.ndarray:
-    """(2, grid): the rest ZMP on the grid u = t / T per unit a4 (row 0) and a5 (row 1).
+def _rest_shapes(
+    duration: float, t_c: float
+) -> tuple[tuple[tuple[float, float], ...], float, float]:
+    """The rest ZMP on the grid u = t / T per unit a4 and a5, and the largest of each.
 
-    With w = 1 - u: w^4 - (T_c / T)^2 12 w^2 and w^5 - (T_c / T)^2 20 w^3.
+    With w = 1 - u: f4 = w^4 - (T_c / T)^2 12 w^2 and f5 = w^5 - (T_c / T)^2 20 w^3; returns
+    ((f4, f5) per grid point, max |f4|, max |f5|).
     """
-    w, r = 1.0 - _GRID, (t_c / duration) ** 2
-    return np.array((w**4 - r * 12.0 * w**2, w**5 - r * 20.0 * w**3))
+    r = (t_c / duration) ** 2
+    shapes = tuple(
+        (w**4 - r * 12.0 * w**2, w**5 - r * 20.0 * w**3) for w in (1.0 - _GRID).tolist()
+    )
+    return shapes, max(abs(f4) for f4, _ in shapes), max(abs(f5) for _, f5 in shapes)
+
+
+def _rest_excess(
+    a4: float, a5: float, duration: float, t_c: float, bounds: tuple[float, float]
+) -> float:
+    """How far the rest ZMP a4 f4 + a5 f5 leaves ``bounds`` on the grid (< 0: inside).
+
+    -inf, without the grid, when |a4| max|f4| + |a5| max|f5| already keeps it inside.
+    """
+    shapes, top4, top5 = _rest_shapes(duration, t_c)
+    low, high = bounds
+    if abs(a4) * top4 + abs(a5) * top5 <= min(high, -low):
+        return -math.inf
+    values = [a4 * f4 + a5 * f5 for f4, f5 in shapes]
+    return max(max(values) - high, low - min(values))
 
 
 def rest_motion(
@@ -180,31 +201,30 @@ def rest_motion(
 ) -> PlanarMotion:
     """The final weight shift: from (com, velocity) to rest at ``midpoint`` (feet at ``yaw``).
 
-    A duration is kept if the ZMP stays inside the bounds at every grid point (both axes'
-    ZMP on the grid in one product: the (a4, a5) of each axis times ``_rest_shapes``), else
-    the one that exceeds them least.
+    The first duration whose ZMP stays inside the bounds at every grid point is kept, else the
+    one that exceeds them least.
     """
     c, s = math.cos(yaw), math.sin(yaw)
     rx, ry = com[0] - midpoint[0], com[1] - midpoint[1]
     x0, y0 = c * rx + s * ry, -s * rx + c * ry
     vx, vy = c * velocity[0] + s * velocity[1], -s * velocity[0] + c * velocity[1]
-    (low_x, high_x), (low_y, high_y) = _bounds(params)
-    high, low = np.array(((high_x,), (high_y,))), np.array(((low_x,), (low_y,)))
-    best: tuple[float, float, np.ndarray] | None = None
+    bx, by = _bounds(params)
+    best: tuple[float, float, tuple[float, float], tuple[float, float]] | None = None
     for factor in REST_DURATION_FACTORS:
         duration = factor * params.weight_shift_time
-        coefficients = np.array((_rest_axis(x0, vx, duration), _rest_axis(y0, vy, duration)))
-        zmp = coefficients @ _rest_shapes(duration, timing.t_c)
-        excess = float(max((zmp - high).max(), (low - zmp).max()))
+        ax, ay = _rest_axis(x0, vx, duration), _rest_axis(y0, vy, duration)
+        excess = max(
+            _rest_excess(*ax, duration, timing.t_c, bx), _rest_excess(*ay, duration, timing.t_c, by)
+        )
         if best is None or excess < best[0]:
-            best = (excess, duration, coefficients)
+            best = (excess, duration, ax, ay)
         if excess <= 0.0:
             break
     assert best is not None
-    _, duration, ((ax4, ax5), (ay4, ay5)) = best
-    px = _rest_zmp(float(ax4), float(ax5), duration, timing.t_c)
-    py = _rest_zmp(float(ay4), float(ay5), duration, timing.t_c)
-    wx, wy = _to_world(px, py, midpoint, yaw)
+    _, duration, ax, ay = best
+    wx, wy = _to_world(
+        _rest_zmp(*ax, duration, timing.t_c), _rest_zmp(*ay, duration, timing.t_c), midpoint, yaw
+    )
     return PlanarMotion.from_state(t0, duration, wx, wy, com, velocity, timing.t_c)
 
 
