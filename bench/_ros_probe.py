@@ -4,17 +4,20 @@
     python bench/_ros_probe.py publish-targets OUT.json --seconds S [--rate HZ]
 
 ``record`` subscribes TOPIC (any message with a std_msgs/Header first) raw and, for every
-message, stores its arrival time (CLOCK_MONOTONIC and CLOCK_REALTIME, ns) and its header stamp
-read straight from the CDR bytes (no Python deserialisation, so the probe adds little of its
-own to what it measures). It also keeps the ``/diagnostics`` statuses of node NAME and the
+message, stores its arrival time in the probe's callback (CLOCK_MONOTONIC and CLOCK_REALTIME,
+ns), the middleware's reception time (rmw ``received_timestamp``: when Fast DDS delivered it to
+this process's reader, CLOCK_REALTIME, before this process's executor saw it) and its header
+stamp read straight from the CDR bytes (no Python deserialisation, so the probe adds little of
+its own to what it measures). It also keeps the ``/diagnostics`` statuses of node NAME and the
 arrival times of ``step_command`` (when the walk was commanded). It writes everything to
 OUT.json when it stops: SIGINT/SIGTERM, ``--until-idle`` seconds without a TOPIC message once
 some came, or ``--timeout``.
 
 ``publish-targets`` publishes WalkTargets of a walk from the walk generator core (strides and
-turn varying every step) at ``--rate`` on an absolute schedule, stamp k = origin + k / rate, and
-writes (stamp, CLOCK_MONOTONIC just before ``publish``) per message to OUT.json.
-CLOCK_MONOTONIC is one clock for all processes of the machine, so the two logs can be joined.
+turn varying every step) at ``--rate`` on an absolute schedule, stamp k = origin + k / rate,
+and writes (stamp, CLOCK_MONOTONIC and CLOCK_REALTIME just before ``publish``) per message to
+OUT.json. CLOCK_MONOTONIC is one clock for all processes of the machine, so the two logs can be
+joined.
 """
 
 from __future__ import annotations
@@ -49,19 +52,26 @@ def record(args: argparse.Namespace) -> int:
     import rclpy
     from diagnostic_msgs.msg import DiagnosticArray
     from lipm_msgs.msg import StepCommand
+    from rclpy.executors import SingleThreadedExecutor
     from rclpy.qos import QoSProfile
 
     rclpy.init()
     node = rclpy.create_node(f"bench_probe_{args.topic}")
+    # One executor for the whole run: rclpy.spin_once(node) adds and removes the node (and
+    # rebuilds its wait set) on every call, which delayed each arrival by a few hundred us.
+    executor = SingleThreadedExecutor()
+    executor.add_node(node)
     mono: list[int] = []
     real: list[int] = []
     stamps: list[int] = []
     diagnostics: list[dict] = []
     commands: list[int] = []
+    received: list[int] = []
 
-    def on_message(data: bytes) -> None:
+    def on_message(data: bytes, info: dict) -> None:  # info: rmw's message info
         mono.append(time.monotonic_ns())
         real.append(time.time_ns())
+        received.append(info["received_timestamp"])
         stamps.append(_stamp_ns(data))
 
     def on_diagnostics(msg: DiagnosticArray) -> None:
@@ -90,7 +100,7 @@ def record(args: argparse.Namespace) -> int:
     print("READY", flush=True)
     try:
         while not stop["now"] and time.monotonic() < deadline:
-            rclpy.spin_once(node, timeout_sec=0.05)
+            executor.spin_once(timeout_sec=0.05)
             if args.until_idle and mono and time.monotonic_ns() - mono[-1] > args.until_idle * 1e9:
                 break
     finally:
@@ -100,12 +110,14 @@ def record(args: argparse.Namespace) -> int:
                     "topic": args.topic,
                     "arrival_mono_ns": mono,
                     "arrival_real_ns": real,
+                    "received_real_ns": received,
                     "stamp_ns": stamps,
                     "diagnostics": diagnostics,
                     "walk_commands_mono_ns": commands,
                 }
             )
         )
+        executor.shutdown()
         node.destroy_node()
         rclpy.try_shutdown()
     return 0
@@ -159,6 +171,7 @@ def publish_targets(args: argparse.Namespace) -> int:
     ]
     stamps = [origin + round(s.t * 1e9) for s in samples]
     sent: list[int] = []
+    sent_real: list[int] = []
     period_ns = round(1e9 / args.rate)
     start = time.monotonic_ns() + 10_000_000
     for k, msg in enumerate(messages):
@@ -166,9 +179,10 @@ def publish_targets(args: argparse.Namespace) -> int:
         if wait > 0:
             time.sleep(wait * 1e-9)
         sent.append(time.monotonic_ns())
+        sent_real.append(time.time_ns())
         pub.publish(msg)
     Path(args.out).write_text(json.dumps({"stamp_ns": stamps, "publish_mono_ns": sent,
-                                          "period_ns": period_ns}))
+                                          "publish_real_ns": sent_real, "period_ns": period_ns}))
     node.destroy_node()
     rclpy.try_shutdown()
     return 0

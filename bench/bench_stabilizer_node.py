@@ -7,12 +7,15 @@ publisher process (``_ros_probe.py publish-targets``) sends WalkTargets of a con
 from the walk generator core at 200 Hz on an absolute schedule and logs when it published each
 stamp; a separate recorder process (``_ros_probe.py record joint_states``) logs when each
 JointState arrived and its stamp (read from the raw message). Matched by stamp, latency =
-arrival - publish on CLOCK_MONOTONIC (one clock for every process of the machine): the
-WalkTarget's serialisation and transport, the node's conversion, feedback + IK + inverse
-dynamics, the JointState's publication and transport back. The first 2 s are left out (the
-first tick solves from the reference posture). Also reported: JointStates missing, and the
-node's own compute time from its ``/diagnostics`` (p50/p99/max per 1 s window). Figures depend
-on the machine and its load; they are reported, never asserted.
+arrival - publish: the WalkTarget's serialisation and transport, the node's conversion,
+feedback + IK + inverse dynamics, the JointState's publication and transport back. Two
+arrivals: in the probe's Python callback (CLOCK_MONOTONIC, one clock for every process of the
+machine; it includes the probe's own executor), and at the probe's DDS reader (the rmw
+``received_timestamp``, against the publish time on CLOCK_REALTIME, which Fast DDS stamps
+with): what any subscriber, C++ or Python, gets before its own executor. The first 2 s are left
+out (the first tick solves from the reference posture). Also reported: JointStates missing, and
+the node's own compute time from its ``/diagnostics`` (p50/p99/max per 1 s window). Figures
+depend on the machine and its load; they are reported, never asserted.
 """
 
 from __future__ import annotations
@@ -51,10 +54,16 @@ def analyse(sent: dict, received: dict) -> dict:
     published = dict(zip(sent["stamp_ns"], sent["publish_mono_ns"], strict=True))
     first = sent["publish_mono_ns"][0] + WARMUP * 1e9
     counted = {s for s, t in published.items() if t >= first}
-    arrivals: dict[int, int] = {}
-    for stamp, t in zip(received["stamp_ns"], received["arrival_mono_ns"], strict=True):
-        arrivals.setdefault(stamp, t)
-    latency = np.array([arrivals[s] - published[s] for s in counted if s in arrivals]) * 1e-6
+    published_real = dict(zip(sent["stamp_ns"], sent["publish_real_ns"], strict=True))
+    arrivals: dict[int, tuple[int, int]] = {}
+    for stamp, t, t_rmw in zip(
+        received["stamp_ns"], received["arrival_mono_ns"], received["received_real_ns"],
+        strict=True,
+    ):
+        arrivals.setdefault(stamp, (t, t_rmw))
+    matched = [s for s in counted if s in arrivals]
+    latency = np.array([arrivals[s][0] - published[s] for s in matched]) * 1e-6
+    delivered = np.array([arrivals[s][1] - published_real[s] for s in matched]) * 1e-6
     pub_times = np.array(sorted(published[s] for s in counted))
     span = (pub_times[-1] - pub_times[0]) * 1e-9
     out = {
@@ -68,6 +77,8 @@ def analyse(sent: dict, received: dict) -> dict:
         ),
         "latency_ms": percentiles(latency),
         "latency_over_2ms": int(np.sum(latency > 2.0)),
+        "delivered_ms": percentiles(delivered),
+        "delivered_over_2ms": int(np.sum(delivered > 2.0)),
     }
     windows = [
         d["values"] for d in received["diagnostics"]
@@ -87,8 +98,10 @@ def report(r: dict) -> None:
     print(f"  targets published         {r['targets']} ({r['publish_rate_hz']:.2f} Hz; "
           f"schedule jitter {ms(r['publish_jitter_ms'])})")
     print(f"  joint_states matched      {r['joint_states']} ({r['missing']} missing)")
-    print(f"  latency                   {ms(r['latency_ms'])}  "
+    print(f"  latency to the probe's callback      {ms(r['latency_ms'])}  "
           f"({r['latency_over_2ms']} above 2 ms)")
+    print(f"  latency to the probe's DDS reader    {ms(r['delivered_ms'])}  "
+          f"({r['delivered_over_2ms']} above 2 ms)")
     if "compute_us" in r:
         c = r["compute_us"]
         print(f"  node compute per target   p50 {c['p50']:6.1f} us  p99 {c['p99']:6.1f} us "
@@ -134,6 +147,7 @@ def main() -> int:
     items = {
         "latency p50": f"{lat['p50']:.2f} ms",
         "latency p99": f"{lat['p99']:.2f} ms",
+        "latency to DDS reader p99": f"{result['delivered_ms']['p99']:.2f} ms",
         "latency max": f"{lat['max']:.2f} ms",
         "missing": str(result["missing"]),
     }

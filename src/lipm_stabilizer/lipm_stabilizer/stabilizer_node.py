@@ -17,6 +17,7 @@ import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import Point, PointStamped, Pose, PoseStamped, WrenchStamped
 from lipm_msgs.msg import WalkTarget
+from rclpy.experimental import EventsExecutor
 from rclpy.node import Node
 from rclpy.qos import QoSProfile
 from sensor_msgs.msg import Imu, JointState
@@ -179,4 +180,4 @@ class StabilizerNode(Node):
 
 
 def main() -> None:
-    raise SystemExit(run(StabilizerNode, NODE_NAME))
+    raise SystemExit(run(StabilizerNode, NODE_NAME, EventsExecutor))
