@@ -323,8 +323,10 @@ class WalkGenerator:
     def _land(self, ending: _Phase) -> None:
         """Touch-down: record the foothold, queue the double support and what follows it."""
         step = self._planned.pop(0)
+        announced = self._next_footstep  # this step, announced when its swing was planned
+        assert announced is not None and announced.index == step.index
         self._feet[step.side] = step.pose
-        self._foot_poses[step.side] = self._foot_pose(step.pose)
+        self._foot_poses[step.side] = announced.pose
         self._placed.append(step)
         self._landed += 1
         t0 = step.touchdown

@@ -99,7 +99,8 @@ class SwingTrajectory:
         Each round grows the detour by max(deficit / bump) over the inner check points (deficit
         = separation + margin - distance), at most four rounds. The exact distance is computed
         only where it can decide that maximum: ``active`` keeps, per point not yet known to
-        stay clear, a lower bound of its distance, affine in the detour growth (value, slope).
+        stay clear, a lower bound of its distance, affine in the detour growth (value, slope;
+        with the point's bump and separation + margin).
         At first it is the cheap separating-axis bound: the gap |p| - e along the best axis,
         whose projection p changes by db bump (axis . outward), so |p| >= sign(p) p gives the
         slope. Once a point's distance is computed, the distance to a convex set being convex
@@ -110,27 +111,25 @@ class SwingTrajectory:
         >= 0 stays clear.
         """
         length, width, separation = foot
-        found = self._clearance_bound(support, length, width, separation)
-        if found is None:
+        active = self._clearance_bound(support, length, width, separation)
+        if active is None:
             return
-        checks = _checks(separation)
         sx, sy, syaw = support
         ox, oy = self._outward
-        active = found
         for _ in range(4):
             candidates = sorted(
-                (((checks[k][2] - low) / checks[k][1], k)
-                 for k, (low, _) in active.items() if low < checks[k][2]),
+                (((need - low) / bump, k)
+                 for k, (low, _, bump, need) in active.items() if low < need),
                 reverse=True,
             )
             grow = 0.0
             for most, k in candidates:
                 if most <= grow:
                     break
-                s, bump, need = checks[k]
-                px, py, pyaw = self._path(s, bump)
+                _, _, bump, need = active[k]
+                px, py, pyaw = self._path(_INNER_FLOATS[k][0], bump)
                 gap, nx, ny = rectangle_gap(px, py, pyaw, sx, sy, syaw, length, width)
-                active[k] = (gap, bump * (nx * ox + ny * oy))
+                active[k] = (gap, bump * (nx * ox + ny * oy), bump, need)
                 deficit = need - gap
                 if deficit > 0.0 and deficit / bump > grow:
                     grow = deficit / bump
@@ -138,13 +137,13 @@ class SwingTrajectory:
                 return
             self._detour += grow
             active = {
-                k: (moved, rate) for k, (low, rate) in active.items()
-                if (moved := low + grow * rate) < checks[k][2] or rate < 0.0
+                k: (moved, rate, bump, need) for k, (low, rate, bump, need) in active.items()
+                if (moved := low + grow * rate) < need or rate < 0.0
             }
 
     def _clearance_bound(
         self, support: Pose2, length: float, width: float, separation: float
-    ) -> dict[int, tuple[float, float]] | None:
+    ) -> dict[int, tuple[float, float, float, float]] | None:
         """None if the straight path keeps every inner check point clear, else the cheap bound.
 
         Works in the support foot's frame, mirrored for a right swing foot so that outward is
@@ -154,15 +153,17 @@ class SwingTrajectory:
            (L/2)|sin psi| + (W/2)|cos psi| grows with |psi| up to atan(L / W), so on the
            swing's psi range it is largest at an end; the offset is affine in s, smallest at
            the first or last inner point; the margin is at most 1 x DETOUR_MARGIN;
-        2. the same axis at each inner point: the gap v - across grows by the full bump per
-           unit of detour, so a point it clears stays clear;
+        2. the same axis at each inner point (first without trigonometry, (L/2)|psi| + W
+           bounding the reach): the gap v - across grows by the full bump per unit of detour,
+           so a point it clears stays clear;
         3. at a point it does not clear, ``separation_lower_bound`` (the four edge axes; same
            bound, computed in this frame).
-        Returns the points not known to stay clear as {k: (value, slope)}: that bound and, as
-        a lower bound of its growth per unit of detour, sign(p) bump (axis . outward) of its
-        best axis, p the projection on it (the outward axis is this frame's +y: the dot
-        products are exact); None if every bound clears. Plain floats: on 39 points numpy's
-        per-call cost, high when its code is not in cache, outweighs the loop.
+        Returns the points not known to stay clear as {k: (value, slope, bump, separation +
+        margin)}: that bound and, as a lower bound of its growth per unit of detour, sign(p)
+        bump (axis . outward) of its best axis, p the projection on it (the outward axis is
+        this frame's +y: the dot products are exact); None if every bound clears. Plain
+        floats: on 39 points numpy's per-call cost, high when its code is not in cache,
+        outweighs the loop.
         """
         c, s = math.cos(support[2]), math.sin(support[2])
         side = self._outward[0] * -s + self._outward[1] * c  # +1 left swing foot, -1 right
@@ -179,13 +180,14 @@ class SwingTrajectory:
             if lateral - hw - reach >= separation + DETOUR_MARGIN:
                 return None
         du, dv = u1 - u0, v1 - v0
-        active: dict[int, tuple[float, float]] = {}
+        active: dict[int, tuple[float, float, float, float]] = {}
         short = False
         for k, (s_k, bump, need) in enumerate(_checks(separation)):
-            psi = psi0 + s_k * dyaw
+            psi, v = psi0 + s_k * dyaw, v0 + s_k * dv
+            if v - hl * abs(psi) - width >= need:  # |sin psi| <= |psi|, |cos psi| <= 1
+                continue
             cp, sp = math.cos(psi), math.sin(psi)
             acp, asp = abs(cp), abs(sp)
-            v = v0 + s_k * dv
             across = hl * asp + hw * (1.0 + acp)
             if v - across >= need:
                 continue
@@ -200,7 +202,7 @@ class SwingTrajectory:
                 (abs(v) - across, math.copysign(1.0, v)),
             )
             if low < need or rate < 0.0:
-                active[k] = (low, bump * rate)
+                active[k] = (low, bump * rate, bump, need)
                 short = short or low < need
         return active if short else None
 
