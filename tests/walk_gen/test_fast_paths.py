@@ -14,6 +14,7 @@ from lipm_walk_gen.footprint import rectangle_distance, rectangle_gap
 from lipm_walk_gen.lipm import horner
 from lipm_walk_gen.params import WalkParams
 from lipm_walk_gen.start_stop import REST_DURATION_FACTORS, rest_motion
+from lipm_walk_gen.swing import DETOUR_MARGIN, SwingTrajectory
 
 P = WalkParams.defaults()
 L, W = P.foot_length, P.foot_width
@@ -68,3 +69,45 @@ def test_rest_motion_ends_at_rest_with_the_zmp_inside_the_feet(
     margin = 0.1 * min(L, W)
     assert np.all(np.abs(c * px + s * py) <= 0.5 * L - margin + 1e-9)
     assert np.all(np.abs(c * py - s * px) <= 0.5 * (P.step_width + W) - margin + 1e-9)
+
+
+def _reference_detour(start: tuple, end: tuple, support: tuple, sign: float) -> float:
+    """The detour's definition without any bound: four rounds, each growing it by the largest
+    (separation + margin - distance) / bump over every inner check point, distances exact."""
+    tau = np.linspace(0.0, 1.0, 41)
+    bump = 64.0 * (tau * (1.0 - tau)) ** 3
+    tau, bump = tau[bump > 1e-3], bump[bump > 1e-3]
+    s = tau**3 * (10.0 + tau * (-15.0 + 6.0 * tau))
+    outward = np.array((-math.sin(support[2]), math.cos(support[2]))) * sign
+    dyaw = (end[2] - start[2] + math.pi) % (2.0 * math.pi) - math.pi
+    straight = np.array(start[:2]) + s[:, None] * (np.array(end[:2]) - np.array(start[:2]))
+    need = P.min_foot_separation + DETOUR_MARGIN * bump
+    detour = 0.0
+    for _ in range(4):
+        xy = straight + (detour * bump)[:, None] * outward
+        gap = rectangle_distance(xy, start[2] + s * dyaw, np.array(support[:2]),
+                                 np.array(support[2]), L, W)
+        grow = max(0.0, float(np.max((need - gap) / bump)))
+        if grow == 0.0:
+            break
+        detour += grow
+    return detour
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.floats(-0.4, 0.4), st.floats(0.0, 0.35), st.floats(-0.7, 0.7), st.floats(-0.4, 0.4),
+       st.floats(0.05, 0.35), st.floats(-0.7, 0.7), st.floats(-3.2, 3.2), st.sampled_from([1, -1]))
+def test_swing_detour_is_the_four_round_fit_over_every_check_point(
+    x0: float, y0: float, yaw0: float, x1: float, y1: float, yaw1: float, support_yaw: float,
+    sign: int,
+) -> None:
+    """The bounds only skip exact distances: the detour is that of the unpruned definition."""
+    c, s = math.cos(support_yaw), math.sin(support_yaw)
+
+    def pose(dx: float, dy: float, dyaw: float) -> tuple[float, float, float]:
+        return 0.5 + c * dx - s * sign * dy, -0.2 + s * dx + c * sign * dy, support_yaw + dyaw
+
+    start, end, support = pose(x0, y0, yaw0), pose(x1, y1, yaw1), (0.5, -0.2, support_yaw)
+    swing = SwingTrajectory(0.0, 0.7, start, end, support, float(sign), 0.05,
+                            (L, W, P.min_foot_separation))
+    assert swing.detour == pytest.approx(_reference_detour(start, end, support, sign), abs=1e-9)

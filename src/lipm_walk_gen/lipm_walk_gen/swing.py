@@ -196,8 +196,8 @@ class SwingTrajectory:
             p0, p1 = cp * u + sp * v, cp * v - sp * u
             # (gap, axis . outward times sign(p)) on the swing sole's axes, then the support's.
             low, rate = max(
-                (abs(p0) - along, math.copysign(sp, p0)),
-                (abs(p1) - across, math.copysign(cp, p1)),
+                (abs(p0) - along, sp * math.copysign(1.0, p0)),
+                (abs(p1) - across, cp * math.copysign(1.0, p1)),
                 (abs(u) - along, 0.0),
                 (abs(v) - across, math.copysign(1.0, v)),
             )
