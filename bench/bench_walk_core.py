@@ -7,7 +7,8 @@ restart every 25 steps), so every touch-down recomputes the periodic gait (eq. 1
 fixes the next foothold and builds its swing trajectory. Reported:
 - every tick (``WalkGenerator.sample``), and the ticks without a touch-down;
 - foothold update: the ticks in which a foot lands (touch-down, next foothold, swing);
-- ``set_command`` (validation and clamping; at rest it also plans the start).
+- ``set_command`` (validation, clamping, the periodic gait of the new command; at rest it also
+  plans the start).
 The walk is run ``RUNS`` times (``BENCH_RUNS`` to change); each figure is the median over the
 runs of that run's statistic (the machine may be shared: one run can be unlucky). Wall time
 (``perf_counter``) is what a real-time loop sees; thread CPU time (``thread_time``) leaves out

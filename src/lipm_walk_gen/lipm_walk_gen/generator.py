@@ -135,8 +135,9 @@ class WalkGenerator:
         """Take a new command for the footholds not yet fixed; False (and counted) if not finite.
 
         Strides and turn are clamped to max_stride_x, max_stride_y, max_turn (counted in
-        ``clamped_commands``). At rest, walk = true starts the weight shift at the time of the
-        last sample, where the pattern is still at rest, so nothing jumps.
+        ``clamped_commands``); the periodic gait the footholds aim at (eq. 17 targets) is
+        computed here, once per command. At rest, walk = true starts the weight shift at the
+        time of the last sample, where the pattern is still at rest, so nothing jumps.
         """
         if not is_finite(command):
             self.rejected_commands += 1
@@ -147,8 +148,10 @@ class WalkGenerator:
         ):
             self.clamped_commands += 1
         self._command = clamped
-        if clamped.walk and self.is_at_rest:
-            self._start(self._t)
+        if clamped.walk:
+            self._desired_states()  # per command, now rather than in the touch-down tick
+            if self.is_at_rest:
+                self._start(self._t)
         return True
 
     def restarted_with(self, params: WalkParams, t: float) -> WalkGenerator:

@@ -20,7 +20,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from lipm_walk_gen.footprint import rectangle_gap
+from lipm_walk_gen.footprint import lateral_clearance, rectangle_gap
 from lipm_walk_gen.rotation import wrap_angle
 
 Pose2 = tuple[float, float, float]
@@ -150,9 +150,10 @@ class SwingTrajectory:
         +y, where the path without detour is affine in the blend value s: centre (u, v) =
         (u0, v0) + s (u1 - u0, v1 - v0) and relative yaw psi0 + s dyaw. Cheapest first:
         1. closed form on the support sole's lateral axis: the sole's lateral reach
-           (L/2)|sin psi| + (W/2)|cos psi| grows with |psi| up to atan(L / W), so on the
-           swing's psi range it is largest at an end; the offset is affine in s, smallest at
-           the first or last inner point; the margin is at most 1 x DETOUR_MARGIN;
+           (L/2)|sin psi| + (W/2)|cos psi| (``lateral_clearance``) grows with |psi| up to
+           atan(L / W), so on the swing's psi range it is largest at an end; the offset is
+           affine in s, smallest at the first or last inner point; the margin is at most
+           1 x DETOUR_MARGIN;
         2. the same axis at each inner point (first without trigonometry, (L/2)|psi| + W
            bounding the reach): the gap v - across grows by the full bump per unit of detour,
            so a point it clears stays clear;
@@ -174,12 +175,11 @@ class SwingTrajectory:
         psi0, dyaw = side * (self.start[2] - support[2]), side * self._dyaw
         psi1 = psi0 + dyaw
         hl, hw = 0.5 * length, 0.5 * width
-        if max(abs(psi0), abs(psi1)) <= math.atan2(hl, hw):
-            reach = max(hl * abs(math.sin(a)) + hw * abs(math.cos(a)) for a in (psi0, psi1))
-            lateral = min(v0 + s_k * (v1 - v0) for s_k in (_INNER_S_FIRST, _INNER_S_LAST))
-            if lateral - hw - reach >= separation + DETOUR_MARGIN:
-                return None
         du, dv = u1 - u0, v1 - v0
+        if max(abs(psi0), abs(psi1)) <= math.atan2(hl, hw):
+            least = max(lateral_clearance(psi, length, width, separation) for psi in (psi0, psi1))
+            if min(v0 + _INNER_S_FIRST * dv, v0 + _INNER_S_LAST * dv) >= least + DETOUR_MARGIN:
+                return None
         active: dict[int, tuple[float, float, float, float]] = {}
         short = False
         for k, (s_k, bump, need) in enumerate(_checks(separation)):
