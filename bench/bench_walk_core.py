@@ -3,8 +3,8 @@
 Run: python bench/bench_walk_core.py [ticks]   (default 120000 ticks: 10 min of pattern time)
 
 The walk gets a new command at every step (stride, lateral stride and turn varying, a stop and
-restart every 25 steps), so every touch-down recomputes the periodic gait (eq. 17 targets),
-fixes the next foothold and builds its swing trajectory. Reported:
+restart every 25 steps), so every command recomputes the periodic gait (eq. 17 targets) and
+every touch-down fixes the next foothold for it and builds its swing trajectory. Reported:
 - every tick (``WalkGenerator.sample``), and the ticks without a touch-down;
 - foothold update: the ticks in which a foot lands (touch-down, next foothold, swing);
 - ``set_command`` (validation, clamping, the periodic gait of the new command; at rest it also
