@@ -194,13 +194,15 @@ class SwingTrajectory:
             u = u0 + s_k * du
             along = hl * (1.0 + acp) + hw * asp
             p0, p1 = cp * u + sp * v, cp * v - sp * u
-            # (gap, axis . outward times sign(p)) on the swing sole's axes, then the support's.
-            low, rate = max(
-                (abs(p0) - along, sp * math.copysign(1.0, p0)),
-                (abs(p1) - across, cp * math.copysign(1.0, p1)),
-                (abs(u) - along, 0.0),
-                (abs(v) - across, math.copysign(1.0, v)),
-            )
+            # The swing sole's axes, then the support's; rate: (axis . outward) sign(p).
+            g0, g1, g2 = abs(p0) - along, abs(p1) - across, abs(u) - along
+            low = max(g0, g1, g2, abs(v) - across)
+            if low == g0:
+                rate = sp if p0 >= 0.0 else -sp
+            elif low == g1:
+                rate = cp if p1 >= 0.0 else -cp
+            else:
+                rate = 0.0 if low == g2 else math.copysign(1.0, v)
             if low < need or rate < 0.0:
                 active[k] = (low, bump * rate, bump, need)
                 short = short or low < need
