@@ -177,7 +177,10 @@ class SwingTrajectory:
         hl, hw = 0.5 * length, 0.5 * width
         du, dv = u1 - u0, v1 - v0
         if max(abs(psi0), abs(psi1)) <= math.atan2(hl, hw):
-            least = max(lateral_clearance(psi, length, width, separation) for psi in (psi0, psi1))
+            least = max(
+                lateral_clearance(psi0, length, width, separation),
+                lateral_clearance(psi1, length, width, separation),
+            )
             if min(v0 + _INNER_S_FIRST * dv, v0 + _INNER_S_LAST * dv) >= least + DETOUR_MARGIN:
                 return None
         active: dict[int, tuple[float, float, float, float]] = {}
