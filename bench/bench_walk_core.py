@@ -6,7 +6,9 @@ The walk gets a new command at every step (stride, lateral stride and turn varyi
 restart every 25 steps), so every command recomputes the periodic gait (eq. 17 targets) and
 every touch-down fixes the next foothold for it and builds its swing trajectory. Reported:
 - every tick (``WalkGenerator.sample``), and the ticks without a touch-down;
-- foothold update: the ticks in which a foot lands (touch-down, next foothold, swing);
+- foothold update: the ticks in which a foot lands (touch-down, next foothold, swing set-up);
+- lift-off: the first tick of each single support, where the swing fits its detour (if any)
+  on first use (also counted in the ticks without a touch-down);
 - ``set_command`` (validation, clamping, the periodic gait of the new command; at rest it also
   plans the start).
 The walk is run ``RUNS`` times (``BENCH_RUNS`` to change); each figure is the median over the
@@ -34,13 +36,14 @@ from _bench_common import emit_summary, machine_note  # noqa: E402
 
 from lipm_walk_gen.generator import WalkGenerator  # noqa: E402
 from lipm_walk_gen.params import WalkParams  # noqa: E402
-from lipm_walk_gen.pattern import StepCommand  # noqa: E402
+from lipm_walk_gen.pattern import SUPPORT_DOUBLE, StepCommand  # noqa: E402
 
 RUNS = int(os.environ.get("BENCH_RUNS", "3"))
 SERIES = (
     ("tick", "tick (every sample)"),
     ("plain", "tick without touch-down"),
     ("landing", "foothold update (touch-down tick)"),
+    ("liftoff", "lift-off tick (swing detour fit)"),
     ("command", "set_command"),
 )
 
@@ -51,9 +54,11 @@ def _walk(ticks: int, clock) -> dict[str, list[float]]:
     gen = WalkGenerator(params)
     plain: list[float] = []
     landing: list[float] = []
+    liftoff: list[float] = []
     commands: list[float] = []
     last_index = -1
     landed = 0
+    support = SUPPORT_DOUBLE
     for k in range(ticks):
         t = k / params.rate
         step = int(t / params.step_period)
@@ -72,8 +77,13 @@ def _walk(ticks: int, clock) -> dict[str, list[float]]:
         sample = gen.sample(t)
         cost = clock() - start
         (landing if sample.step_index != landed else plain).append(cost)
-        landed = sample.step_index
-    return {"tick": plain + landing, "plain": plain, "landing": landing, "command": commands}
+        if support == SUPPORT_DOUBLE != sample.support:
+            liftoff.append(cost)
+        landed, support = sample.step_index, sample.support
+    return {
+        "tick": plain + landing, "plain": plain, "landing": landing, "liftoff": liftoff,
+        "command": commands,
+    }
 
 
 def _figures(seconds: list[float]) -> tuple[int, float, float, float]:

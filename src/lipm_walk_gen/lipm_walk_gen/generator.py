@@ -10,8 +10,9 @@ When does a foothold get fixed? At the touch-down of foot n the CoM is known unt
 the single support on foot n + 1: the double support runs at constant velocity (eq. 18) and the
 single support on foot n is zero-input (eq. 16), neither depends on foot n + 1. So foot n + 1 is
 chosen then (eq. 17 in its frame, section 3.3) with the newest command; the swing foot leaves
-for it at the end of that double support. A command therefore changes the next foothold that
-is not yet fixed, at most one step period after it arrives.
+for it at the end of that double support (its detour around the support foot, if any, is
+fitted then, on the swing's first sample, not in the touch-down tick). A command therefore
+changes the next foothold that is not yet fixed, at most one step period after it arrives.
 
 Stop (walk = false at a touch-down): the next foothold is the capture step, at the capture
 point (from full speed a longer last step), then the other foot closes alongside, then the

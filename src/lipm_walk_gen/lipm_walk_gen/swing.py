@@ -11,6 +11,8 @@ With tau = (t - t0) / T_s in [0, 1]:
   the support foot's outward axis is added (flat at both ends like the height, so lift-off and
   touch-down stay at rest), b the smallest amplitude that restores the
   separation at every checked instant (plus a small margin mid-swing for the instants between).
+  It is fitted on first use, i.e. at lift-off: the touch-down tick that plans the swing (and
+  fixes the next foothold) does not carry it.
 """
 
 from __future__ import annotations
@@ -62,7 +64,9 @@ def _checks(separation: float) -> tuple[tuple[float, float, float], ...]:
 class SwingTrajectory:
     """The swing foot from ``start`` to ``end`` over [t0, t0 + duration] beside ``support``."""
 
-    __slots__ = ("_detour", "_dyaw", "_outward", "duration", "end", "height", "start", "t0")
+    __slots__ = (
+        "_detour", "_dyaw", "_outward", "_unfitted", "duration", "end", "height", "start", "t0"
+    )
 
     def __init__(
         self,
@@ -81,7 +85,14 @@ class SwingTrajectory:
         yaw = support[2]
         self._outward = (-math.sin(yaw) * side_sign, math.cos(yaw) * side_sign)
         self._detour = 0.0
-        self._fit_detour(support, foot)
+        self._unfitted: tuple[Pose2, tuple[float, float, float]] | None = (support, foot)
+
+    def _fitted(self) -> None:
+        """Fit the detour if it is not yet (first ``pose`` or ``detour``)."""
+        if self._unfitted is not None:
+            support, foot = self._unfitted
+            self._unfitted = None
+            self._fit_detour(support, foot)
 
     def _horizontal[T: (float, np.ndarray)](self, tau: T) -> tuple[T, T, T]:
         return self._path(_blend(tau), _bump(tau))
@@ -214,10 +225,12 @@ class SwingTrajectory:
     @property
     def detour(self) -> float:
         """Amplitude [m] of the outward detour (0 for a straight path)."""
+        self._fitted()
         return self._detour
 
     def pose(self, t: float) -> tuple[float, float, float, float]:
         """(x, y, yaw, height above ground) at pattern time t (clamped to the phase)."""
+        self._fitted()
         tau = min(max((t - self.t0) / self.duration, 0.0), 1.0)
         x, y, yaw = self._horizontal(tau)
         return x, y, yaw, self.height * _bump(tau)
