@@ -73,16 +73,14 @@ def particular_solution(zmp: Poly, t_c: float) -> Poly:
 class AxisMotion:
     """One horizontal axis driven by a polynomial ZMP from an initial CoM state (closed form)."""
 
-    __slots__ = ("_alpha", "_beta", "_ddp", "_dp", "_omega", "_p", "zmp")
+    __slots__ = ("_alpha", "_beta", "_omega", "_p", "zmp")
 
     def __init__(self, zmp: Sequence[float], x0: float, v0: float, t_c: float) -> None:
         self.zmp: Poly = tuple(map(float, zmp))
         self._omega = 1.0 / t_c
         self._p = particular_solution(self.zmp, t_c)
-        self._dp = derivative(self._p)
-        self._ddp = derivative(self._dp)
         self._alpha = x0 - self._p[0]
-        self._beta = (v0 - self._dp[0]) * t_c
+        self._beta = (v0 - (self._p[1] if len(self._p) > 1 else 0.0)) * t_c
 
     def state(self, t: float) -> tuple[float, float, float, float]:
         """(position, velocity, acceleration, zmp) at phase-local time t."""
@@ -93,10 +91,12 @@ class AxisMotion:
             ch, sh = math.cosh(w * t), math.sinh(w * t)
             hom = self._alpha * ch + self._beta * sh
             hom_rate = w * (self._alpha * sh + self._beta * ch)
-        zmp = horner(self.zmp, t)
-        x = horner(self._p, t) + hom
-        a = horner(self._ddp, t) + w * w * hom
-        return x, horner(self._dp, t) + hom_rate, a, zmp
+        p = dp = half_ddp = 0.0  # P(t), P'(t), P''(t) / 2 in one Horner pass
+        for coefficient in reversed(self._p):
+            half_ddp = half_ddp * t + dp
+            dp = dp * t + p
+            p = p * t + coefficient
+        return p + hom, dp + hom_rate, 2.0 * half_ddp + w * w * hom, horner(self.zmp, t)
 
 
 class PlanarMotion:
