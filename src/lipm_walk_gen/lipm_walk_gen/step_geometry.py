@@ -33,17 +33,17 @@ def is_finite(command: StepCommand) -> bool:
     return all(math.isfinite(v) for v in (command.stride_x, command.stride_y, command.turn))
 
 
+def _limit(value: float, bound: float) -> float:
+    return min(max(value, -bound), bound)
+
+
 def clamp(command: StepCommand, params: WalkParams) -> StepCommand:
     """The command with stride and turn clamped to max_stride_x, max_stride_y, max_turn."""
-
-    def lim(value: float, bound: float) -> float:
-        return min(max(value, -bound), bound)
-
     return StepCommand(
         walk=bool(command.walk),
-        stride_x=lim(command.stride_x, params.max_stride_x),
-        stride_y=lim(command.stride_y, params.max_stride_y),
-        turn=lim(command.turn, params.max_turn),
+        stride_x=_limit(command.stride_x, params.max_stride_x),
+        stride_y=_limit(command.stride_y, params.max_stride_y),
+        turn=_limit(command.turn, params.max_turn),
     )
 
 
