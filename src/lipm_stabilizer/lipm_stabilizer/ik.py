@@ -24,6 +24,9 @@ _POSITION = pin.KinematicLevel.POSITION
 _AT_LIMIT = 1e-9  # a joint this close to a URDF limit counts as a limit hit
 # task rows: left position, left rotation, right position, right rotation, CoM, base rotation
 _TASK_STARTS = np.arange(0, 18, 3)
+# ufunc reductions called directly: the ndarray methods add a Python-level wrapper per call
+_any = np.logical_or.reduce
+_max = np.maximum.reduce
 
 
 def _spd_solve(H: np.ndarray, g: np.ndarray) -> np.ndarray:
@@ -84,9 +87,23 @@ class WholeBodyIK:
         self._J = np.zeros((18, m.nv))
         self._J[15:18, 3:6] = np.eye(3)  # base angular velocity is v[3:6], LOCAL
         self._e = np.zeros(18)
-        self._diag = slice(None, None, m.nv + 1)  # the diagonal of H.flat
         self._q: np.ndarray | None = None
-        self._last_step = np.zeros(m.nv)  # tangent-space motion of the last tick
+        # tangent-space motion of the last tick; updated in place by the next one
+        self._last_step = np.zeros(m.nv)
+        # per-call scratch (small arrays: numpy's per-call cost dominates, not the arithmetic)
+        nv, nj = m.nv, m.nv - 6
+        self._bound, self._neg_bound = np.empty(nv), np.empty(nv)  # per-tick motion bound
+        self._lo, self._hi = np.empty(nv), np.empty(nv)  # per-step box
+        self._joint_scratch = np.empty(nj)
+        self._limit_margins = np.empty(2 * nj)  # q - qmin, then qmax - q
+        self._e_scratch = np.empty(18)  # |e|, w * e, e * e
+        self._JtW = np.empty((nv, 18), order="F")  # the layout of J.T * w
+        self._H = np.empty((nv, nv))
+        self._H_diag = self._H.reshape(-1)[:: nv + 1]  # view of H's diagonal
+        self._g = np.empty(nv)
+        # a view into d.oMi (sized once with d): it follows every forwardKinematics
+        self._base_rt = self._d.oMi[1].rotation.T
+        self._rot_err = np.empty((3, 3))
 
     @property
     def previous(self) -> np.ndarray | None:
@@ -95,7 +112,7 @@ class WholeBodyIK:
 
     def reset(self) -> None:
         self._q = None
-        self._last_step = np.zeros(self._m.nv)
+        self._last_step.fill(0.0)
 
     def _errors(
         self, q: np.ndarray, left: pin.SE3, right: pin.SE3, com: np.ndarray, rot: np.ndarray
@@ -103,10 +120,10 @@ class WholeBodyIK:
         """Kinematics and task errors at ``q`` into ``self._e``."""
         m, d, e = self._m, self._d, self._e
         pin.forwardKinematics(m, d, q)
-        for row, fid, target in ((0, self._lf, left), (6, self._rf, right)):
-            e[row : row + 6] = pin.log6(pin.updateFramePlacement(m, d, fid).actInv(target)).vector
-        e[12:15] = com - pin.centerOfMass(m, d, _POSITION, False)
-        e[15:18] = pin.log3(d.oMi[1].rotation.T @ rot)
+        e[0:6] = pin.log6(pin.updateFramePlacement(m, d, self._lf).actInv(left)).vector
+        e[6:12] = pin.log6(pin.updateFramePlacement(m, d, self._rf).actInv(right)).vector
+        np.subtract(com, pin.centerOfMass(m, d, _POSITION, False), out=e[12:15])
+        e[15:18] = pin.log3(np.matmul(self._base_rt, rot, out=self._rot_err))
 
     def _jacobians(self) -> None:
         """Task Jacobians at the configuration of the last ``_errors`` into ``self._J``."""
@@ -122,12 +139,12 @@ class WholeBodyIK:
         Returns the step and whether any component was clamped.
         """
         J, e, w = self._J, self._e, self._w
-        JtW = J.T * w
-        H = JtW @ J
-        H.flat[self._diag] += float(e @ (w * e)) + self._s.damping
-        g = JtW @ e
+        JtW = np.multiply(J.T, w, out=self._JtW)
+        H = np.matmul(JtW, J, out=self._H)
+        self._H_diag += float(e @ np.multiply(w, e, out=self._e_scratch)) + self._s.damping
+        g = np.matmul(JtW, e, out=self._g)
         dq = _spd_solve(H, g)
-        if not ((dq < lo).any() or (dq > hi).any()):
+        if not _any((dq < lo) | (dq > hi)):
             return dq, False
         free = np.ones(dq.size, dtype=bool)
         for _ in range(dq.size):
@@ -136,11 +153,11 @@ class WholeBodyIK:
                 break
             free &= ~out
             fixed = ~free
-            dq[fixed] = np.clip(dq[fixed], lo[fixed], hi[fixed])
+            dq[fixed] = np.minimum(np.maximum(dq[fixed], lo[fixed]), hi[fixed])
             if free.any():
                 rhs = g[free] - H[np.ix_(free, fixed)] @ dq[fixed]
                 dq[free] = _spd_solve(H[np.ix_(free, free)], rhs)
-        return np.clip(dq, lo, hi), True
+        return np.minimum(np.maximum(dq, lo, out=dq), hi, out=dq), True
 
     def solve(
         self,
@@ -151,48 +168,63 @@ class WholeBodyIK:
         dt: float,
     ) -> IKResult:
         """One tick: targets for both soles, the CoM and the base orientation."""
-        s = self._s
+        s, m, e, e_scratch = self._s, self._m, self._e, self._e_scratch
+        qmin, qmax, lo, hi = self._qmin, self._qmax, self._lo, self._hi
         start = self._q
-        # nothing published yet: start from the reference posture, no motion bound
-        bound = np.full(self._m.nv, np.inf) if start is None else self._vmax * dt
-        if start is None:
-            q, moved, iterations = self._q_ref.copy(), np.zeros(self._m.nv), s.initial_iterations
+        bound, neg_bound = self._bound, self._neg_bound
+        # the tick's motion so far, in place of the last tick's (which it starts from)
+        moved = self._last_step
+        if start is None:  # nothing published yet: start from the reference posture, no bound
+            bound.fill(np.inf)
+            neg_bound.fill(-np.inf)
+            moved.fill(0.0)
+            q, iterations = self._q_ref.copy(), s.initial_iterations
         else:  # warm start: the previous solution moved on at its last velocity
-            moved = np.clip(self._last_step, -bound, bound)
-            moved[6:] = np.clip(start[7:] + moved[6:], self._qmin, self._qmax) - start[7:]
-            q, iterations = pin.integrate(self._m, start, moved), s.max_iterations
+            np.multiply(self._vmax, dt, out=bound)
+            np.negative(bound, out=neg_bound)
+            np.maximum(moved, neg_bound, out=moved)
+            np.minimum(moved, bound, out=moved)
+            joints, start_joints = moved[6:], start[7:]
+            np.add(start_joints, joints, out=joints)
+            np.maximum(joints, qmin, out=joints)
+            np.minimum(joints, qmax, out=joints)
+            np.subtract(joints, start_joints, out=joints)
+            q, iterations = pin.integrate(m, start, moved), s.max_iterations
+        joint_gap = self._joint_scratch
+        lo_joints, hi_joints = lo[6:], hi[6:]
         velocity_limited = False
         done = 0
         for done in range(iterations + 1):
             self._errors(q, left, right, com, base_rotation)
-            if done == iterations or np.abs(self._e).max() < s.tolerance:
+            if done == iterations or _max(np.abs(e, out=e_scratch)) < s.tolerance:
                 break
             self._jacobians()
-            lo, hi = -bound - moved, bound - moved
-            lo[6:] = np.maximum(lo[6:], self._qmin - q[7:])
-            hi[6:] = np.minimum(hi[6:], self._qmax - q[7:])
-            hi = np.maximum(hi, lo)  # empty box (float noise): stay put
+            np.subtract(neg_bound, moved, out=lo)
+            np.subtract(bound, moved, out=hi)
+            np.maximum(lo_joints, np.subtract(qmin, q[7:], out=joint_gap), out=lo_joints)
+            np.minimum(hi_joints, np.subtract(qmax, q[7:], out=joint_gap), out=hi_joints)
+            np.maximum(hi, lo, out=hi)  # empty box (float noise): stay put
             dq, clamped = self._step(lo, hi)
             moved += dq
-            q = pin.integrate(self._m, q, dq)
+            q = pin.integrate(m, q, dq)
             if clamped:  # land exactly on the limits despite rounding
-                np.clip(q[7:], self._qmin, self._qmax, out=q[7:])
-                velocity_limited |= bool((np.abs(moved) >= bound - 1e-12).any())
-        self._last_step = moved
-        norms = np.sqrt(np.add.reduceat(self._e * self._e, _TASK_STARTS))
-        foot_pos, foot_rot = max(norms[0], norms[2]), max(norms[1], norms[3])
-        joints = q[7:]
-        hits = np.count_nonzero(joints - self._qmin < _AT_LIMIT)
-        hits += np.count_nonzero(self._qmax - joints < _AT_LIMIT)
+                q_joints = q[7:]
+                np.minimum(np.maximum(q_joints, qmin, out=q_joints), qmax, out=q_joints)
+                velocity_limited |= bool(_any(np.abs(moved) >= bound - 1e-12))
+        norms = np.sqrt(np.add.reduceat(np.multiply(e, e, out=e_scratch), _TASK_STARTS)).tolist()
+        margins, nj = self._limit_margins, qmin.size
+        np.subtract(q[7:], qmin, out=margins[:nj])
+        np.subtract(qmax, q[7:], out=margins[nj:])
+        hits = np.count_nonzero(margins < _AT_LIMIT)
         self._q = q
         return IKResult(
             q=q,
-            foot_position_error=float(foot_pos),
-            foot_orientation_error=float(foot_rot),
-            com_error=float(norms[4]),
-            base_orientation_error=float(norms[5]),
+            foot_position_error=max(norms[0], norms[2]),
+            foot_orientation_error=max(norms[1], norms[3]),
+            com_error=norms[4],
+            base_orientation_error=norms[5],
             iterations=done,
             limit_hits=int(hits),
             velocity_limited=velocity_limited,
-            unreachable=bool(norms.max() > s.unreachable_threshold),
+            unreachable=max(norms) > s.unreachable_threshold,
         )
