@@ -26,12 +26,22 @@ from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
+from scipy.linalg import lapack
 
 from .robot_model import RobotModel
 from .vec3 import cross
 
 SUPPORT_DOUBLE, SUPPORT_LEFT, SUPPORT_RIGHT = 0, 1, 2
 _LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+
+
+def _solve(A: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """A x = b by LU with partial pivoting (LAPACK gesv, as numpy.linalg.solve, without its
+    Python-side checks: a third of the cost on a 6 x 6 system)."""
+    _, _, x, info = lapack.dgesv(A, b)
+    if info != 0:
+        raise np.linalg.LinAlgError("singular base Jacobian")
+    return x
 
 
 def left_share(zmp: np.ndarray, left: np.ndarray, right: np.ndarray) -> float:
@@ -88,6 +98,7 @@ class FeedForward:
         self._m = robot.full
         self._d = self._m.createData()
         self._limits = self._m.effortLimit[6:].copy()
+        self._neg_limits = -self._limits
         self._gravity = self._m.gravity.linear.copy()
 
     def placement(self, frame_id: int) -> pin.SE3:
@@ -123,11 +134,11 @@ class FeedForward:
         loaded = [i for i in (0, 1) if shares[i] > 0.0]
         if len(loaded) == 1:
             i = loaded[0]
-            corrections = [(i, np.linalg.solve(jacobians[i][:, :6].T, base))]
+            corrections = [(i, _solve(jacobians[i][:, :6].T, base))]
         else:
             blocks = [jacobians[i][:, :6] for i in loaded]
             normal = sum(shares[i] ** 2 * (B.T @ B) for i, B in zip(loaded, blocks, strict=True))
-            y = np.linalg.solve(normal, base)
+            y = _solve(normal, base)
             corrections = [
                 (i, shares[i] ** 2 * (B @ y)) for i, B in zip(loaded, blocks, strict=True)
             ]
@@ -136,7 +147,7 @@ class FeedForward:
             tau -= jacobians[i].T @ dw
         joints = tau[6:]
         ratio = np.abs(joints) / self._limits
-        clipped = np.clip(joints, -self._limits, self._limits)
+        clipped = np.minimum(np.maximum(joints, self._neg_limits), self._limits)  # np.clip
         return FeedForwardResult(
             tau=clipped,
             left_wrench=wrenches[0],

@@ -64,6 +64,13 @@ def _rotation(quat_xyzw: np.ndarray) -> np.ndarray:
     )
 
 
+def _yaw(quat_xyzw: np.ndarray) -> float:
+    """Heading of a unit quaternion: atan2(R[1, 0], R[0, 0]) with ``_rotation``'s terms."""
+    x, y, z, w = quat_xyzw.tolist()
+    ty, tz = 2.0 * y, 2.0 * z
+    return math.atan2(ty * x + tz * w, 1.0 - (ty * y + tz * z))
+
+
 @dataclass(frozen=True)
 class Target:
     """One walk-target sample (the core's view of lipm_msgs/WalkTarget).
@@ -299,9 +306,10 @@ class Stabilizer:
             weights[i] += min(max(float(contact) - weights[i], -ramp), ramp)
         feet = []
         quats = (target.left_foot[1], target.right_foot[1])
+        tilted = bool(theta.any())
         for pos, quat, weight in zip(positions, quats, weights, strict=True):
             rot = _rotation(quat)
-            if weight > 0.0 and theta.any():
+            if weight > 0.0 and tilted:
                 tilt = pin.exp3(np.array([theta[0], theta[1], 0.0]) * weight)
                 pos = zmp + tilt @ (pos - zmp)
                 rot = tilt @ rot
@@ -329,13 +337,12 @@ class Stabilizer:
         ref_zmp, com = target.zmp, target.com
         stepping = self._stepping
         on_right = target.support == SUPPORT_RIGHT
-        support_rot = _rotation(target.right_foot[1] if on_right else target.left_foot[1])
         steps = stepping.update(
             target.support,
             tilt,
             tilt_rate,
             height,
-            math.atan2(support_rot[1, 0], support_rot[0, 0]),
+            _yaw(target.right_foot[1] if on_right else target.left_foot[1]),
             loaded,
             dt,
         )

@@ -99,6 +99,7 @@ class StepAdjustment:
         self.offset = {s: np.zeros(2) for s in SIDES}
         self.velocity = {s: np.zeros(2) for s in SIDES}
         self.error = np.zeros(2)  # last capture-point error estimate
+        self._active = False  # any offset or velocity non-zero (they change only in update)
 
     @property
     def enabled(self) -> bool:
@@ -106,7 +107,7 @@ class StepAdjustment:
 
     def active(self) -> bool:
         """Any foot off its planned position (or on its way)."""
-        return any(self.offset[s].any() or self.velocity[s].any() for s in SIDES)
+        return self._active
 
     def update(
         self,
@@ -142,6 +143,7 @@ class StepAdjustment:
             o, v = self.offset[side], self.velocity[side]
             v = v + (w * w * (goal - o) - 2.0 * w * v) * dt
             self.velocity[side], self.offset[side] = v, o + v * dt
+        self._active = any(self.offset[s].any() or self.velocity[s].any() for s in SIDES)
         return self.offset
 
     def shifts(
