@@ -12,10 +12,13 @@ feedback + IK + inverse dynamics, the JointState's publication and transport bac
 arrivals: in the probe's Python callback (CLOCK_MONOTONIC, one clock for every process of the
 machine; it includes the probe's own executor), and at the probe's DDS reader (the rmw
 ``received_timestamp``, against the publish time on CLOCK_REALTIME, which Fast DDS stamps
-with): what any subscriber, C++ or Python, gets before its own executor. The first 2 s are left
-out (the first tick solves from the reference posture). Also reported: JointStates missing, and
-the node's own compute time from its ``/diagnostics`` (p50/p99/max per 1 s window). Figures
-depend on the machine and its load; they are reported, never asserted.
+with): what any subscriber, C++ or Python, gets before its own executor. The first 4 s are
+reported apart, as start-up: the first tick solves from the reference posture, and in about half
+the runs here every message of a 0.3 s window about 2.5 s after the publisher's participant
+appeared was held up by up to 330 ms, whichever executor the node used (a DDS discovery
+transient; never later in the run). Also reported: JointStates missing, and the node's own
+compute time from its ``/diagnostics`` (p50/p99/max per 1 s window). Figures depend on the
+machine and its load; they are reported, never asserted.
 """
 
 from __future__ import annotations
@@ -45,7 +48,7 @@ sys.path.insert(0, str(REPO / "tests"))
 from ros_harness import NodeProcesses
 
 ENV = isolated_ros_env()
-WARMUP = 2.0
+WARMUP = 4.0  # [s] of start-up, reported apart (see the module docstring)
 CONFIG = REPO / "src" / "lipm_stabilizer" / "config" / "stabilizer.yaml"
 PROBE = Path(__file__).with_name("_ros_probe.py")
 
@@ -63,6 +66,9 @@ def analyse(sent: dict, received: dict) -> dict:
         arrivals.setdefault(stamp, (t, t_rmw))
     matched = [s for s in counted if s in arrivals]
     latency = np.array([arrivals[s][0] - published[s] for s in matched]) * 1e-6
+    startup = [
+        arrivals[s][0] - published[s] for s in published if s not in counted and s in arrivals
+    ]
     delivered = np.array([arrivals[s][1] - published_real[s] for s in matched]) * 1e-6
     pub_times = np.array(sorted(published[s] for s in counted))
     span = (pub_times[-1] - pub_times[0]) * 1e-9
@@ -79,6 +85,7 @@ def analyse(sent: dict, received: dict) -> dict:
         "latency_over_2ms": int(np.sum(latency > 2.0)),
         "delivered_ms": percentiles(delivered),
         "delivered_over_2ms": int(np.sum(delivered > 2.0)),
+        "startup_max_ms": max(startup, default=float("nan")) * 1e-6,
     }
     windows = [
         d["values"] for d in received["diagnostics"]
@@ -102,6 +109,7 @@ def report(r: dict) -> None:
           f"({r['latency_over_2ms']} above 2 ms)")
     print(f"  latency to the probe's DDS reader    {ms(r['delivered_ms'])}  "
           f"({r['delivered_over_2ms']} above 2 ms)")
+    print(f"  start-up ({WARMUP:g} s, left out above): latency max {r['startup_max_ms']:.1f} ms")
     if "compute_us" in r:
         c = r["compute_us"]
         print(f"  node compute per target   p50 {c['p50']:6.1f} us  p99 {c['p99']:6.1f} us "

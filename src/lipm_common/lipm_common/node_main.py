@@ -19,12 +19,10 @@ from types import FrameType
 
 import rclpy
 import rclpy.logging
-from rclpy.executors import Executor, ExternalShutdownException, SingleThreadedExecutor
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 
 from lipm_common.ros_params import ParameterError
-
-SPIN_TIMEOUT = 0.1  # [s] the longest a stop request waits for the executor
 
 
 class StopSignals:
@@ -42,27 +40,18 @@ class StopSignals:
             raise KeyboardInterrupt
 
 
-def run(
-    make_node: Callable[[], Node],
-    name: str,
-    make_executor: Callable[[], Executor] = SingleThreadedExecutor,
-) -> int:
-    """Create the node with ``make_node`` and spin it with ``make_executor``'s executor until
-    shutdown; return the exit code."""
+def run(make_node: Callable[[], Node], name: str) -> int:
+    """Create the node with ``make_node`` and spin it until shutdown; return the exit code."""
     stop = StopSignals()  # before rclpy.init, so that rclpy's handlers chain to these
     rclpy.init(args=sys.argv)
     # The executor first: a signal during the node's construction then finds it complete.
-    executor = make_executor()
+    executor = SingleThreadedExecutor()
     node: Node | None = None
     code = 0
     try:
         node = make_node()
         executor.add_node(node)
-        # spin_once with a timeout rather than spin(): rclpy.experimental.EventsExecutor's
-        # spin() stays in C++ and never returns on SIGINT; between calls Python's signal
-        # handlers run and the loop sees the context shut down.
-        while rclpy.ok():
-            executor.spin_once(timeout_sec=SPIN_TIMEOUT)
+        executor.spin()
     except ParameterError as err:
         rclpy.logging.get_logger(name).fatal(str(err))
         code = 2

@@ -308,12 +308,11 @@ class Stabilizer:
         quats = (target.left_foot[1], target.right_foot[1])
         tilted = bool(theta.any())
         for pos, quat, weight in zip(positions, quats, weights, strict=True):
-            rot = _rotation(quat)
+            foot = pin.XYZQUATToSE3(np.concatenate((pos, quat)))  # Eigen's rotation, as _rotation
             if weight > 0.0 and tilted:
                 tilt = pin.exp3(np.array([theta[0], theta[1], 0.0]) * weight)
-                pos = zmp + tilt @ (pos - zmp)
-                rot = tilt @ rot
-            feet.append(pin.SE3(rot, pos))
+                foot = pin.SE3(tilt @ foot.rotation, zmp + tilt @ (pos - zmp))
+            feet.append(foot)
         return feet
 
     def update(self, target: Target) -> Output:

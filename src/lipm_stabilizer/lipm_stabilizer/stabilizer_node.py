@@ -17,7 +17,6 @@ import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import Point, PointStamped, Pose, PoseStamped, WrenchStamped
 from lipm_msgs.msg import WalkTarget
-from rclpy.experimental import EventsExecutor
 from rclpy.node import Node
 from rclpy.qos import QoSProfile
 from sensor_msgs.msg import Imu, JointState
@@ -180,4 +179,4 @@ class StabilizerNode(Node):
 
 
 def main() -> None:
-    raise SystemExit(run(StabilizerNode, NODE_NAME, EventsExecutor))
+    raise SystemExit(run(StabilizerNode, NODE_NAME))
