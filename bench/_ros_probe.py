@@ -8,7 +8,11 @@ message, stores its arrival time in the probe's callback (CLOCK_MONOTONIC and CL
 ns), the middleware's reception time (rmw ``received_timestamp``: when Fast DDS delivered it to
 this process's reader, CLOCK_REALTIME, before this process's executor saw it) and its header
 stamp read straight from the CDR bytes (no Python deserialisation, so the probe adds little of
-its own to what it measures). It also keeps the ``/diagnostics`` statuses of node NAME and the
+its own to what it measures). It subscribes TOPIC best effort, as a 200 Hz consumer would: a
+reliable reader that had just joined was measured to hold every message of a 0.3 s window up
+to 330 ms in about half the runs, about 2.5 s after it appeared (in-order delivery waiting on
+the repair of a sample lost while matching); best effort counts a lost message as missing
+instead. It also keeps the ``/diagnostics`` statuses of node NAME and the
 arrival times of ``step_command`` (when the walk was commanded). It writes everything to
 OUT.json when it stops: SIGINT/SIGTERM, ``--until-idle`` seconds without a TOPIC message once
 some came, or ``--timeout``.
@@ -53,7 +57,7 @@ def record(args: argparse.Namespace) -> int:
     from diagnostic_msgs.msg import DiagnosticArray
     from lipm_msgs.msg import StepCommand
     from rclpy.executors import SingleThreadedExecutor
-    from rclpy.qos import QoSProfile
+    from rclpy.qos import QoSProfile, ReliabilityPolicy
 
     rclpy.init()
     node = rclpy.create_node(f"bench_probe_{args.topic}")
@@ -85,7 +89,8 @@ def record(args: argparse.Namespace) -> int:
             commands.append(time.monotonic_ns())
 
     node.create_subscription(
-        _message_type(args.topic), args.topic, on_message, QoSProfile(depth=1000), raw=True
+        _message_type(args.topic), args.topic, on_message,
+        QoSProfile(depth=1000, reliability=ReliabilityPolicy.BEST_EFFORT), raw=True
     )
     node.create_subscription(DiagnosticArray, "/diagnostics", on_diagnostics, QoSProfile(depth=50))
     node.create_subscription(StepCommand, "step_command", on_command, QoSProfile(depth=50))
