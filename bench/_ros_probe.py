@@ -10,7 +10,7 @@ this process's reader, CLOCK_REALTIME, before this process's executor saw it) an
 stamp read straight from the CDR bytes (no Python deserialisation, so the probe adds little of
 its own to what it measures). It subscribes TOPIC best effort, as a 200 Hz consumer would: a
 reliable reader that had just joined was measured to hold every message of a 0.3 s window up
-to 330 ms in about half the runs, about 2.5 s after it appeared (in-order delivery waiting on
+to 330 ms in 7 of 21 runs, about 2.5 s after it appeared (in-order delivery waiting on
 the repair of a sample lost while matching); best effort counts a lost message as missing
 instead. It also keeps the ``/diagnostics`` statuses of node NAME and the
 arrival times of ``step_command`` (when the walk was commanded). It writes everything to

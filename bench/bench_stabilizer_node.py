@@ -14,8 +14,8 @@ machine; it includes the probe's own executor), and at the probe's DDS reader (t
 ``received_timestamp``, against the publish time on CLOCK_REALTIME, which Fast DDS stamps
 with): what any subscriber, C++ or Python, gets before its own executor. The first 4 s are
 reported apart, as start-up: the first tick solves from the reference posture, and a reliable
-reader held every message of a 0.3 s window up to 330 ms about 2.5 s after it joined, in about
-half the runs (see ``_ros_probe.py``, which now reads best effort). Also reported: JointStates
+reader held every message of a 0.3 s window up to 330 ms about 2.5 s after it joined, in 7 of
+21 runs (see ``_ros_probe.py``, which now reads best effort). Also reported: JointStates
 missing, and the node's own compute time from its ``/diagnostics`` (p50/p99/max per 1 s
 window). Figures depend on the machine and its load; they are reported, never asserted.
 """
