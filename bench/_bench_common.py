@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import os
+import subprocess
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -17,6 +18,7 @@ import numpy as np
 
 REPO = Path(__file__).resolve().parents[1]
 SUMMARY_TAG = "BENCH_SUMMARY"
+PROBE = Path(__file__).with_name("_ros_probe.py")
 
 
 def bench_seconds(default: float) -> float:
@@ -81,3 +83,25 @@ def compute_summary(windows: Sequence[dict]) -> dict[str, float]:
 def ms_line(p: dict[str, float]) -> str:
     """p50 / p99 / max of a percentiles() dict in milliseconds, aligned for the tables."""
     return f"p50 {p['p50']:6.3f}  p99 {p['p99']:6.3f}  max {p['max']:7.3f} ms"
+
+
+def probe_argv(*args: str) -> list[str]:
+    """Command line of a measuring process, ``_ros_probe.py`` (its usage: that file)."""
+    return [sys.executable, str(PROBE), *args]
+
+
+def start_recorder(
+    topic: str, out: Path, node: str, env: dict[str, str], timeout: float
+) -> subprocess.Popen[str]:
+    """``_ros_probe.py record`` of ``topic`` into ``out`` (stopping 3 s after its last message),
+    returned once it has subscribed; RuntimeError if it does not come up."""
+    recorder = subprocess.Popen(
+        probe_argv("record", topic, str(out), "--node", node, "--until-idle", "3",
+                   "--timeout", str(timeout)),
+        env=env, stdout=subprocess.PIPE, text=True,
+    )
+    if recorder.stdout is None or recorder.stdout.readline().strip() != "READY":
+        recorder.kill()
+        recorder.wait()
+        raise RuntimeError(f"the {topic} recorder did not start")
+    return recorder

@@ -41,6 +41,8 @@ from _bench_common import (
     machine_note,
     ms_line,
     percentiles,
+    probe_argv,
+    start_recorder,
 )
 
 sys.path.insert(0, str(REPO / "tests"))
@@ -49,7 +51,6 @@ from ros_harness import NodeProcesses
 ENV = isolated_ros_env()
 WARMUP = 4.0  # [s] of start-up, reported apart (see the module docstring)
 CONFIG = REPO / "src" / "lipm_stabilizer" / "config" / "stabilizer.yaml"
-PROBE = Path(__file__).with_name("_ros_probe.py")
 
 
 def analyse(sent: dict, received: dict) -> dict:
@@ -124,16 +125,9 @@ def main() -> int:
     recorder = None
     try:
         nodes.start("lipm_stabilizer", "stabilizer", ros_args=("--params-file", str(CONFIG)))
-        recorder = subprocess.Popen(
-            [sys.executable, str(PROBE), "record", "joint_states", str(recv_path), "--node",
-             "stabilizer", "--until-idle", "3", "--timeout", str(seconds + 180.0)],
-            env=ENV, stdout=subprocess.PIPE, text=True,
-        )
-        if recorder.stdout.readline().strip() != "READY":
-            raise RuntimeError("the joint_states recorder did not start")
+        recorder = start_recorder("joint_states", recv_path, "stabilizer", ENV, seconds + 180.0)
         publisher = subprocess.run(
-            [sys.executable, str(PROBE), "publish-targets", str(sent_path), "--seconds",
-             str(WARMUP + seconds)],
+            probe_argv("publish-targets", str(sent_path), "--seconds", str(WARMUP + seconds)),
             env=ENV, timeout=seconds + 120.0, check=False,
         )
         if publisher.returncode != 0:

@@ -41,6 +41,7 @@ from _bench_common import (
     machine_note,
     ms_line,
     percentiles,
+    probe_argv,
 )
 
 ENV = isolated_ros_env()
@@ -162,9 +163,8 @@ def main() -> int:
     try:
         nodes.start("lipm_walk_gen", "walk_generator", ros_args=("--params-file", str(CONFIG)))
         probe = subprocess.Popen(
-            [sys.executable, str(Path(__file__).with_name("_ros_probe.py")), "record",
-             "walk_target", str(out), "--node", "walk_generator", "--timeout",
-             str(seconds + 120.0)],
+            probe_argv("record", "walk_target", str(out), "--node", "walk_generator",
+                       "--timeout", str(seconds + 120.0)),
             env=ENV, stdout=subprocess.PIPE, text=True,
         )
         ready = {"ok": False}

@@ -26,10 +26,9 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _bench_common import isolated_ros_env, machine_note
+from _bench_common import isolated_ros_env, machine_note, probe_argv, start_recorder
+from bench_stabilizer_node import WARMUP
 
-PROBE = Path(__file__).with_name("_ros_probe.py")
-WARMUP = 4.0  # [s] left out, as in bench_stabilizer_node.py
 SEGMENTS = (
     "publish -> node callback",
     "conversion to a target",
@@ -93,18 +92,11 @@ def main() -> int:
     node.create_subscription(WalkTarget, "walk_target", on_target, QoSProfile(depth=100))
     log_dir = Path(tempfile.mkdtemp(prefix="stabilizer_latency_"))
     sent_path, recv_path = log_dir / "sent.json", log_dir / "joint_states.json"
-    recorder = subprocess.Popen(
-        [sys.executable, str(PROBE), "record", "joint_states", str(recv_path), "--node",
-         "stabilizer", "--until-idle", "3", "--timeout", str(args.seconds + 120.0)],
-        env=env, stdout=subprocess.PIPE, text=True,
-    )
+    recorder = start_recorder("joint_states", recv_path, "stabilizer", env, args.seconds + 120.0)
     publisher = None
     try:
-        if recorder.stdout is None or recorder.stdout.readline().strip() != "READY":
-            raise RuntimeError("the joint_states recorder did not start")
         publisher = subprocess.Popen(
-            [sys.executable, str(PROBE), "publish-targets", str(sent_path), "--seconds",
-             str(WARMUP + args.seconds)],
+            probe_argv("publish-targets", str(sent_path), "--seconds", str(WARMUP + args.seconds)),
             env=env,
         )
         executor = SingleThreadedExecutor()
