@@ -10,7 +10,7 @@ from dataclasses import dataclass, fields
 from typing import Any
 
 from lipm_common.param_spec import ParamSpec, validate
-from lipm_stabilizer.params import check_robot_choice
+from lipm_stabilizer.params import FOOT_FRAME_SPECS, check_robot_choice
 
 #: parameters the node takes while running (a push); the others apply at start-up
 LIVE_PARAMETERS = frozenset({"push_time", "push_impulse_x", "push_impulse_y", "push_duration"})
@@ -36,15 +36,7 @@ SPECS: tuple[ParamSpec, ...] = (
         "SRDF group state the robot starts in, soles on the floor ('' = URDF zero)",
         read_only=True,
     ),
-    ParamSpec(
-        "left_foot_frame", "left_sole_link", "left sole frame (on the ground plane)", read_only=True
-    ),
-    ParamSpec(
-        "right_foot_frame",
-        "right_sole_link",
-        "right sole frame (on the ground plane)",
-        read_only=True,
-    ),
+    *FOOT_FRAME_SPECS,
     ParamSpec("imu_frame", "imu_link", "model frame the IMU is fixed to", read_only=True),
     ParamSpec(
         "frame_id", "odom",

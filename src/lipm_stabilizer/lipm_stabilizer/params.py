@@ -9,6 +9,19 @@ from typing import Any
 
 from lipm_common.param_spec import ParamSpec, validate
 
+#: The two sole frames, named alike wherever a node loads the robot (the simulator too).
+FOOT_FRAME_SPECS: tuple[ParamSpec, ...] = (
+    ParamSpec(
+        "left_foot_frame", "left_sole_link", "left sole frame (on the ground plane)", read_only=True
+    ),
+    ParamSpec(
+        "right_foot_frame",
+        "right_sole_link",
+        "right sole frame (on the ground plane)",
+        read_only=True,
+    ),
+)
+
 SPECS: tuple[ParamSpec, ...] = (
     ParamSpec(
         "robot",
@@ -27,15 +40,7 @@ SPECS: tuple[ParamSpec, ...] = (
         "SRDF group state for the joints the IK does not move ('' = URDF zero)",
         read_only=True,
     ),
-    ParamSpec(
-        "left_foot_frame", "left_sole_link", "left sole frame (on the ground plane)", read_only=True
-    ),
-    ParamSpec(
-        "right_foot_frame",
-        "right_sole_link",
-        "right sole frame (on the ground plane)",
-        read_only=True,
-    ),
+    *FOOT_FRAME_SPECS,
     ParamSpec(
         "imu_frame", "imu_link", "model frame whose orientation the IMU reports", read_only=True
     ),
