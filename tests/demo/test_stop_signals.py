@@ -8,12 +8,12 @@ import signal
 
 import pytest
 
-from lipm_walk_gen.walk_demo import Interrupted, StopSignals
+from lipm_walk_gen.walk_demo import Interrupted, InterruptHandler
 
 
 @pytest.fixture
 def stop_signals():
-    handler = StopSignals()
+    handler = InterruptHandler()
     previous = signal.signal(signal.SIGUSR1, handler)
     yield handler
     signal.signal(signal.SIGUSR1, previous)

@@ -66,7 +66,7 @@ class Interrupted(Exception):  # noqa: N818 (a stop request, not an error)
     """SIGTERM (or SIGINT) asked the demo to stop."""
 
 
-class StopSignals:
+class InterruptHandler:
     """SIGINT and SIGTERM raise ``Interrupted``, except inside ``deferred()``, which raises it
     when the block ends: a process being started is then on the list that ``stop_all`` ends
     (a Ctrl-C between its fork and the list's append left it running)."""
@@ -91,7 +91,7 @@ class StopSignals:
                 raise Interrupted(pending[0])
 
 
-_interrupt = StopSignals()
+_interrupt = InterruptHandler()
 
 
 @dataclass
