@@ -53,6 +53,7 @@ def main() -> int:
     from rclpy.executors import SingleThreadedExecutor
     from rclpy.qos import QoSProfile
 
+    from lipm_common import cdr
     from lipm_stabilizer.stabilizer_node import StabilizerNode
 
     rclpy.init()
@@ -80,16 +81,19 @@ def main() -> int:
         publish(msg)
         row["publish_end"] = time.time_ns()
 
-    def on_target(msg: WalkTarget) -> None:
+    def on_target(data: bytes) -> None:
         row.clear()
         row["callback"] = time.time_ns()
-        node._on_target(msg)
-        row["stamp"] = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+        node._on_target(data)
+        sec, nanosec = cdr.header_stamp(data)
+        row["stamp"] = sec * 1_000_000_000 + nanosec
         rows.append(dict(row))
 
     node._core.update = timed_update
     node._pub_joints.publish = timed_publish
-    node.create_subscription(WalkTarget, "walk_target", on_target, QoSProfile(depth=100))
+    node.create_subscription(
+        WalkTarget, "walk_target", on_target, QoSProfile(depth=100), raw=True
+    )
     log_dir = Path(tempfile.mkdtemp(prefix="stabilizer_latency_"))
     sent_path, recv_path = log_dir / "sent.json", log_dir / "joint_states.json"
     recorder = start_recorder("joint_states", recv_path, "stabilizer", env, args.seconds + 120.0)

@@ -8,6 +8,7 @@ import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import WrenchStamped
 from lipm_msgs.msg import WalkTarget
+from rclpy.serialization import serialize_message
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Header
 
@@ -66,6 +67,7 @@ def test_one_joint_state_per_walk_target_with_its_stamp(ros, nodes):
     ros.spin_for(0.3)
     assert len(joints) == len(targets)
     assert [m.header.stamp for m in joints.messages] == [m.header.stamp for m in targets]
+    assert {m.header.frame_id for m in joints.messages} == {"odom"}
     names = joints.messages[0].name
     assert len(names) == len(set(names)) == len(_actuated_joints_of_urdf())
     assert set(names) == _actuated_joints_of_urdf()
@@ -98,3 +100,30 @@ def test_non_finite_wrench_is_ignored_and_counted(ros, nodes):
     assert 1 <= int(rejected()) <= 10
     assert np.isfinite([m.position + m.velocity + m.effort for m in joints.messages]).all()
     assert "rejected a left_foot_wrench message" in proc.output()
+
+
+def test_malformed_walk_targets_are_not_answered_and_are_counted(ros, nodes):
+    joints = ros.subscribe(JointState, "joint_states")
+    diagnostics = ros.subscribe(DiagnosticArray, "/diagnostics")
+    proc = nodes.start("lipm_stabilizer", "stabilizer")
+    pub = ros.publisher(WalkTarget, "walk_target", depth=400)
+    assert ros.wait_for_subscriber(pub, timeout=30.0), proc.output()
+    targets = _targets(60)
+    sent_bad = 0
+    for k, msg in enumerate(targets):
+        if k % 10 == 5:  # a truncated message, then one with a NaN CoM
+            pub.publish(serialize_message(msg)[:40])
+            msg.com.x = math.nan
+            sent_bad += 2
+        pub.publish(msg)
+        ros.spin_for(0.004)
+    stamp = lambda m: (m.header.stamp.sec, m.header.stamp.nanosec)  # noqa: E731
+    good = [stamp(m) for m in targets if math.isfinite(m.com.x)]
+    assert ros.wait_for(lambda: len(joints) >= len(good), timeout=10.0), proc.output()
+    rejected = lambda: _diagnostic_value(diagnostics.messages, "rejected_targets")  # noqa: E731
+    assert ros.wait_for(lambda: rejected() not in (None, "0"), timeout=5.0), rejected()
+    ros.spin_for(1.2)
+    assert 1 <= int(rejected()) <= sent_bad
+    answered = [stamp(m) for m in joints.messages]
+    assert set(answered) <= set(good) and len(answered) == len(set(answered))
+    assert "rejected a walk_target" in proc.output()

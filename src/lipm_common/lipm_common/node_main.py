@@ -8,6 +8,13 @@ take, before rclpy's signal thread has shut the context down (seen on a loaded C
 So the Python-level handlers installed here note every stop signal, and any exception after
 one is the requested stop too. An invalid parameter at start-up is reported in one line and
 exits 2.
+
+A node on a latency budget (the stabilizer) asks for rclpy's EventsExecutor: its wait and
+dispatch are C++, about 0.1 ms (p50) to 0.25 ms (p99) less from a message's arrival to its
+callback than the SingleThreadedExecutor's Python loop on these machines. It is experimental in
+rclpy (Jazzy 7.1.5 and later have it; older releases fall back to the SingleThreadedExecutor),
+and its ``spin()`` did not return on SIGINT here, so it is spun in slices of
+``_SPIN_SLICE`` until the context shuts down.
 """
 
 from __future__ import annotations
@@ -19,7 +26,7 @@ from types import FrameType
 
 import rclpy
 import rclpy.logging
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.executors import Executor, ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 
 from lipm_common.ros_params import ParameterError
@@ -40,18 +47,36 @@ class StopSignals:
             raise KeyboardInterrupt
 
 
-def run(make_node: Callable[[], Node], name: str) -> int:
-    """Create the node with ``make_node`` and spin it until shutdown; return the exit code."""
+_SPIN_SLICE = 0.1  # [s] longest wait of the EventsExecutor between checks for shutdown
+
+
+def _events_executor() -> Executor | None:
+    try:
+        from rclpy.experimental import EventsExecutor
+    except ImportError:
+        return None
+    return EventsExecutor()
+
+
+def run(make_node: Callable[[], Node], name: str, *, events_executor: bool = False) -> int:
+    """Create the node with ``make_node`` and spin it until shutdown; return the exit code.
+
+    ``events_executor``: spin with rclpy's EventsExecutor where rclpy has it (see above)."""
     stop = StopSignals()  # before rclpy.init, so that rclpy's handlers chain to these
     rclpy.init(args=sys.argv)
     # The executor first: a signal during the node's construction then finds it complete.
-    executor = SingleThreadedExecutor()
+    events = _events_executor() if events_executor else None
+    executor = events or SingleThreadedExecutor()
     node: Node | None = None
     code = 0
     try:
         node = make_node()
         executor.add_node(node)
-        executor.spin()
+        if events is None:
+            executor.spin()
+        else:
+            while rclpy.ok() and not stop.received:
+                events.spin_once(timeout_sec=_SPIN_SLICE)
     except ParameterError as err:
         rclpy.logging.get_logger(name).fatal(str(err))
         code = 2

@@ -4,9 +4,12 @@ Only converts: the feedback laws, the inverse kinematics and the feed-forward to
 `lipm_stabilizer.stabilizer`. Sensor messages (imu, left/right_foot_wrench) are optional; the
 core rejects non-finite or mis-framed ones and fades its feedback out when they stop.
 
-The 200 Hz path fills its three output messages in place, tick after tick: building nested
-geometry messages anew, or a JointState from Python lists (every float type-checked), costs
-several times as much in rclpy as setting fields and handing over ``array.array`` buffers.
+The 200 Hz path takes each WalkTarget and publishes its JointState as raw CDR bytes
+(``lipm_stabilizer.wire``): rclpy's own conversions of these two messages cost the node more
+than the whole-body IK (``lipm_common.cdr``). A WalkTarget in another encoding goes through
+rclpy's deserialisation; if this middleware does not read the JointState bytes back as written
+(checked at start-up), JointStates are published as messages. The two other outputs are filled
+in place and published only when someone listens.
 """
 
 from __future__ import annotations
@@ -19,14 +22,18 @@ from geometry_msgs.msg import Point, PointStamped, Pose, PoseStamped, WrenchStam
 from lipm_msgs.msg import WalkTarget
 from rclpy.node import Node
 from rclpy.qos import QoSProfile
+from rclpy.serialization import deserialize_message
 from sensor_msgs.msg import Imu, JointState
+from std_msgs.msg import Header
 
+from lipm_common import cdr
 from lipm_common.diagnostics import OK, WARN, diagnostic_array
 from lipm_common.node_main import run
 from lipm_common.ros_params import ParameterBinding, ParameterError
 from lipm_common.tick_stats import TickStats
 from lipm_stabilizer.params import SPECS, StabilizerParams
 from lipm_stabilizer.stabilizer import Stabilizer, Target
+from lipm_stabilizer.wire import JointStateWriter, walk_target
 
 NODE_NAME = "stabilizer"
 
@@ -45,6 +52,16 @@ def _set_xyz(msg: Point, v: np.ndarray) -> None:
 
 def _foot(pose: Pose) -> tuple[np.ndarray, np.ndarray]:
     return _xyz(pose.position), _xyzw(pose.orientation)
+
+
+def _stamp(msg) -> tuple[int, int]:
+    return msg.sec, msg.nanosec
+
+
+def _header(stamp: tuple[int, int], frame_id: str) -> Header:
+    header = Header(frame_id=frame_id)
+    header.stamp.sec, header.stamp.nanosec = stamp
+    return header
 
 
 def _seconds(stamp) -> float:
@@ -66,6 +83,19 @@ def target_from_msg(msg: WalkTarget) -> Target:
     )
 
 
+def take_walk_target(data: bytes) -> tuple[Target, tuple[int, int], str]:
+    """The target, header stamp (sec, nanosec) and frame of one raw WalkTarget: read directly
+    when it is plain little-endian CDR, else deserialised by rclpy. ``ValueError`` if it is
+    malformed or not a valid target."""
+    if cdr.is_plain_little_endian(data):
+        return walk_target(data), cdr.header_stamp(data), cdr.header_frame_id(data)
+    try:
+        msg = deserialize_message(data, WalkTarget)
+    except RuntimeError as err:  # rclpy's RMWError: bytes the middleware cannot read
+        raise ValueError(f"not a WalkTarget ({len(data)} bytes): {err}") from None
+    return target_from_msg(msg), _stamp(msg.header.stamp), msg.header.frame_id
+
+
 class StabilizerNode(Node):
     def __init__(self) -> None:
         super().__init__(NODE_NAME)
@@ -81,7 +111,9 @@ class StabilizerNode(Node):
         self._pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", qos)
         # One JointState per target: a queue deep enough to ride out a slow tick (the first one
         # solves from the reference posture) without dropping samples.
-        self.create_subscription(WalkTarget, "walk_target", self._on_target, QoSProfile(depth=100))
+        self.create_subscription(
+            WalkTarget, "walk_target", self._on_target, QoSProfile(depth=100), raw=True
+        )
         sensor_qos = QoSProfile(depth=5)
         self.create_subscription(Imu, "imu", self._on_imu, sensor_qos)
         self.create_subscription(
@@ -93,9 +125,10 @@ class StabilizerNode(Node):
         self._stats = TickStats()
         # output messages reused from tick to tick (see the module docstring)
         self._joints = JointState(name=list(self._core.robot.joint_names))
+        self._writer = JointStateWriter(self._joints.name)
+        self._raw_joints = self._writer_reads_back()
         self._base = PoseStamped()
         self._zmp = PointStamped()
-        self._frame_id = "odom"
         self._last_diagnostics: dict = {}
         self._rejected_targets = 0
         self.create_timer(1.0, self._publish_diagnostics)
@@ -128,33 +161,54 @@ class StabilizerNode(Node):
                 throttle_duration_sec=5.0,
             )
 
-    def _on_target(self, msg: WalkTarget) -> None:
+    def _writer_reads_back(self) -> bool:
+        """Whether this middleware reads the raw JointState bytes back as the message meant."""
+        values = np.arange(len(self._joints.name), dtype=float)
+        sample = self._writer.write((12, 345), "odom", values, -values, 2.0 * values)
+        back = deserialize_message(sample, JointState)
+        same = (
+            _stamp(back.header.stamp) == (12, 345)
+            and back.header.frame_id == "odom"
+            and back.name == self._joints.name
+            and np.array_equal(back.position, values)
+            and np.array_equal(back.velocity, -values)
+            and np.array_equal(back.effort, 2.0 * values)
+        )
+        if not same:
+            self.get_logger().warn(
+                "this middleware does not read plain little-endian CDR back as written: "
+                "joint_states are published as messages (slower)"
+            )
+        return same
+
+    def _on_target(self, data: bytes) -> None:
         now = self.get_clock().now()
         try:
-            target = target_from_msg(msg)
+            target, stamp, frame_id = take_walk_target(data)
         except ValueError as err:
             self._rejected_targets += 1
             self.get_logger().warn(f"rejected a walk_target: {err}", throttle_duration_sec=5.0)
             return
         out = self._core.update(target)
-        self._frame_id = msg.header.frame_id
-        header = msg.header
-        joints = self._joints
-        joints.header = header
-        joints.position = array("d", out.q.tobytes())
-        joints.velocity = array("d", out.v.tobytes())
-        joints.effort = array("d", out.tau.tobytes())
-        self._pub_joints.publish(joints)
+        if self._raw_joints:
+            self._pub_joints.publish(self._writer.write(stamp, frame_id, out.q, out.v, out.tau))
+        else:
+            joints = self._joints
+            joints.header = _header(stamp, frame_id)
+            joints.position = array("d", out.q.tobytes())
+            joints.velocity = array("d", out.v.tobytes())
+            joints.effort = array("d", out.tau.tobytes())
+            self._pub_joints.publish(joints)
         if self._pub_base.get_subscription_count():  # costs only when someone listens
             base = self._base
-            base.header = header
+            base.header = _header(stamp, frame_id)
             _set_xyz(base.pose.position, out.base_position)
             o = base.pose.orientation
             o.x, o.y, o.z, o.w = out.base_orientation.tolist()
             self._pub_base.publish(base)
         if out.measured_zmp is not None and self._pub_zmp.get_subscription_count():
             zmp = self._zmp
-            zmp.header = header
+            zmp.header = _header(stamp, frame_id)
             _set_xyz(zmp.point, out.measured_zmp)
             self._pub_zmp.publish(zmp)
         self._last_diagnostics = out.diagnostics
@@ -179,4 +233,4 @@ class StabilizerNode(Node):
 
 
 def main() -> None:
-    raise SystemExit(run(StabilizerNode, NODE_NAME))
+    raise SystemExit(run(StabilizerNode, NODE_NAME, events_executor=True))

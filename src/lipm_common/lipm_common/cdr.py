@@ -1,0 +1,80 @@
+"""Plain CDR, read and written directly, for the fixed-layout messages of the 200 Hz path.
+
+ROS 2 middlewares (rmw_fastrtps, rmw_cyclonedds) put a message on the wire as XCDR1 ("plain
+CDR"): a 4-byte encapsulation header (0x00 0x01 = little-endian), then every field in
+declaration order, each aligned to its own size (up to 8) counted from the end of that header;
+a string is a uint32 length (with its terminating NUL), its bytes and the NUL; a sequence a
+uint32 count and its elements. Padding bytes are unspecified (readers skip them).
+
+rclpy's conversion between such bytes and Python message objects builds and type-checks every
+nested message field by field: taking a WalkTarget costs about 70 us in a tight loop and
+250 us at 200 Hz on these machines, publishing a 32-joint JointState about 170 us. The stabilizer
+takes and publishes raw bytes instead (``rclpy`` subscriptions with ``raw=True``, ``publish``
+of ``bytes``), with the helpers here. Anything they do not recognise (big-endian, XCDR2) is
+left to rclpy: ``is_plain_little_endian`` tells which.
+"""
+
+from __future__ import annotations
+
+import struct
+from collections.abc import Sequence
+
+import numpy as np
+
+ENCAPSULATION = b"\x00\x01\x00\x00"  # CDR_LE, no options
+_ORIGIN = len(ENCAPSULATION)  # alignment is counted from here
+_U32 = struct.Struct("<I")
+_STAMP = struct.Struct("<iI")  # builtin_interfaces/Time: int32 sec, uint32 nanosec
+
+
+def is_plain_little_endian(data: bytes) -> bool:
+    """Whether ``data`` is plain little-endian CDR (the layout these helpers read)."""
+    return data[:2] == ENCAPSULATION[:2]
+
+
+def align(offset: int, size: int) -> int:
+    """``offset`` (into the serialised bytes) moved up to the next multiple of ``size`` from
+    the end of the encapsulation header."""
+    return offset + (-(offset - _ORIGIN) % size)
+
+
+def header_end(data: bytes) -> int:
+    """Offset just past the std_msgs/Header that starts a message: stamp (8 bytes), then
+    ``frame_id`` (uint32 length, bytes, NUL)."""
+    return _ORIGIN + 12 + _U32.unpack_from(data, _ORIGIN + 8)[0]
+
+
+def header_stamp(data: bytes) -> tuple[int, int]:
+    """(sec, nanosec) of the std_msgs/Header that starts a message."""
+    return _STAMP.unpack_from(data, _ORIGIN)
+
+
+def header_frame_id(data: bytes) -> str:
+    """``frame_id`` of the std_msgs/Header that starts a message."""
+    return data[_ORIGIN + 12 : header_end(data) - 1].decode()
+
+
+def header(stamp: tuple[int, int], frame_id: str) -> bytes:
+    """A std_msgs/Header of ``stamp`` (sec, nanosec), as the first field of a message."""
+    encoded = frame_id.encode() + b"\x00"
+    return _STAMP.pack(*stamp) + _U32.pack(len(encoded)) + encoded
+
+
+def string_sequence(strings: Sequence[str]) -> bytes:
+    """A sequence<string> starting at a 4-aligned offset, without the padding after the last
+    string (the next field aligns itself)."""
+    out = bytearray(_U32.pack(len(strings)))
+    for text in strings:
+        out += bytes(-len(out) % 4)
+        encoded = text.encode() + b"\x00"
+        out += _U32.pack(len(encoded)) + encoded
+    return bytes(out)
+
+
+def append_float64_sequence(out: bytearray, values: np.ndarray) -> None:
+    """Append a sequence<float64> (count, then the values 8-aligned) to a message being
+    written in ``out`` (which starts with the encapsulation header)."""
+    out += bytes(align(len(out), 4) - len(out))
+    out += _U32.pack(values.size)
+    out += bytes(align(len(out), 8) - len(out))
+    out += values.astype("<f8", copy=False).tobytes()

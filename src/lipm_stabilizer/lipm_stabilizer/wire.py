@@ -1,0 +1,75 @@
+"""The stabilizer's 200 Hz messages as raw CDR bytes: WalkTarget in, JointState out.
+
+Why raw: see ``lipm_common.cdr``; together the two conversions cost the node more than the
+whole-body IK. Layouts (lipm_msgs/WalkTarget, sensor_msgs/JointState) after the std_msgs/Header:
+
+- WalkTarget: uint32 step_index, uint8 support, then 31 float64 in a row: phase, com,
+  com_velocity, com_acceleration, zmp (3 each), left_foot and right_foot (position 3,
+  orientation x y z w), base_orientation (4); next_footstep (not read) follows.
+- JointState: sequence<string> name, then sequence<float64> position, velocity, effort.
+"""
+
+from __future__ import annotations
+
+import struct
+from collections.abc import Sequence
+
+import numpy as np
+
+from lipm_common import cdr
+
+from .stabilizer import Target
+
+_STEP_SUPPORT = struct.Struct("<IB")
+_VALUES = 31  # float64 from phase to base_orientation
+
+
+def walk_target(data: bytes) -> Target:
+    """The core's target of a plain little-endian CDR WalkTarget (``cdr.is_plain_little_endian``).
+
+    ``ValueError`` as ``Target`` raises it, or when the bytes are too short."""
+    try:
+        offset = cdr.align(cdr.header_end(data), 4)
+        _, support = _STEP_SUPPORT.unpack_from(data, offset)
+        sec, nanosec = cdr.header_stamp(data)
+    except struct.error:
+        raise ValueError(f"a WalkTarget of {len(data)} bytes is truncated") from None
+    offset = cdr.align(offset + _STEP_SUPPORT.size, 8)
+    if len(data) < offset + 8 * _VALUES:
+        raise ValueError(f"a WalkTarget of {len(data)} bytes is truncated")
+    x = np.frombuffer(data, "<f8", _VALUES, offset)
+    return Target(
+        stamp=sec + nanosec * 1e-9,
+        support=support,
+        com=x[1:4],
+        com_velocity=x[4:7],
+        com_acceleration=x[7:10],
+        zmp=x[10:13],
+        left_foot=(x[13:16], x[16:20]),
+        right_foot=(x[20:23], x[23:27]),
+        base_orientation=x[27:31],
+    )
+
+
+class JointStateWriter:
+    """JointStates of fixed joint names, written as plain little-endian CDR."""
+
+    def __init__(self, names: Sequence[str]) -> None:
+        self._names = cdr.string_sequence(names)
+
+    def write(
+        self,
+        stamp: tuple[int, int],
+        frame_id: str,
+        position: np.ndarray,
+        velocity: np.ndarray,
+        effort: np.ndarray,
+    ) -> bytes:
+        """The message of header ``stamp`` (sec, nanosec) and ``frame_id``."""
+        out = bytearray(cdr.ENCAPSULATION)
+        out += cdr.header(stamp, frame_id)
+        out += bytes(cdr.align(len(out), 4) - len(out))
+        out += self._names
+        for values in (position, velocity, effort):
+            cdr.append_float64_sequence(out, values)
+        return bytes(out)
