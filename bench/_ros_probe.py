@@ -18,7 +18,8 @@ OUT.json when it stops: SIGINT/SIGTERM, ``--until-idle`` seconds without a TOPIC
 some came, or ``--timeout``.
 
 ``publish-targets`` publishes WalkTargets of a walk from the walk generator core (strides and
-turn varying every step) at ``--rate`` on an absolute schedule, stamp k = origin + k / rate,
+turn varying every step), as raw CDR bytes written as the walk generator node writes them, at
+``--rate`` on an absolute schedule, stamp k = origin + k / rate,
 and writes (stamp, CLOCK_MONOTONIC and CLOCK_REALTIME just before ``publish``) per message to
 OUT.json. CLOCK_MONOTONIC is one clock for all processes of the machine, so the two logs can be
 joined.
@@ -63,6 +64,8 @@ def record(args: argparse.Namespace) -> int:
     node = rclpy.create_node(f"bench_probe_{args.topic}")
     # One executor for the whole run: rclpy.spin_once(node) adds and removes the node (and
     # rebuilds its wait set) on every call, which delayed each arrival by a few hundred us.
+    # Not the EventsExecutor (as the stabilizer spins): here it delivered no raw message with
+    # its info to the two-argument callback below.
     executor = SingleThreadedExecutor()
     executor.add_node(node)
     mono: list[int] = []
@@ -156,7 +159,7 @@ def publish_targets(args: argparse.Namespace) -> int:
     from rclpy.qos import QoSProfile
     from std_msgs.msg import Header
 
-    from lipm_walk_gen.messages import pattern_stamp, walk_target_msg
+    from lipm_walk_gen.messages import pattern_stamp, walk_target_cdr
 
     samples = _walk_samples(args.seconds, args.rate)
     rclpy.init()
@@ -171,7 +174,7 @@ def publish_targets(args: argparse.Namespace) -> int:
     time.sleep(0.5)  # let discovery settle on both sides
     origin = time.time_ns()
     messages = [
-        walk_target_msg(Header(stamp=pattern_stamp(origin, s.t), frame_id="odom"), s, origin)
+        walk_target_cdr(Header(stamp=pattern_stamp(origin, s.t), frame_id="odom"), s, origin)
         for s in samples
     ]
     stamps = [origin + round(s.t * 1e9) for s in samples]

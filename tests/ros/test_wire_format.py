@@ -1,8 +1,9 @@
-"""The stabilizer's raw CDR path reads and writes what rclpy's middleware does.
+"""The raw CDR paths read and write what rclpy's middleware does.
 
-WalkTargets serialised by rclpy decode to the very target rclpy's own conversion gives; the
-JointStates written raw deserialise, through rclpy, to the message meant. Header frame ids of
-every length mod 8 move the alignment of everything after them."""
+WalkTargets written by the walk generator deserialise, through rclpy, to the message rclpy
+would have sent; WalkTargets serialised by rclpy decode, in the stabilizer, to the very target
+rclpy's own conversion gives; its JointStates deserialise to the message meant. Header frame
+ids of every length mod 8 move the alignment of everything after them."""
 
 from __future__ import annotations
 
@@ -15,11 +16,16 @@ from hypothesis import strategies as st
 from lipm_msgs.msg import WalkTarget
 from rclpy.serialization import deserialize_message, serialize_message
 from sensor_msgs.msg import JointState
+from std_msgs.msg import Header
 
 from lipm_common import cdr
 from lipm_stabilizer.stabilizer import Target
 from lipm_stabilizer.stabilizer_node import take_walk_target, target_from_msg
 from lipm_stabilizer.wire import JointStateWriter, walk_target
+from lipm_walk_gen.generator import WalkGenerator
+from lipm_walk_gen.messages import pattern_stamp, walk_target_cdr, walk_target_msg
+from lipm_walk_gen.params import WalkParams
+from lipm_walk_gen.pattern import StepCommand
 
 _FIELDS = ("com", "com_velocity", "com_acceleration", "zmp", "base_orientation")
 finite = st.floats(-10.0, 10.0, allow_nan=False)
@@ -77,6 +83,19 @@ def test_walk_target_bytes_decode_to_rclpys_target(msg: WalkTarget) -> None:
     _assert_same_target(target, expected)
     assert stamp == (msg.header.stamp.sec, msg.header.stamp.nanosec)
     assert frame_id == msg.header.frame_id
+
+
+def test_walk_generator_bytes_are_its_messages() -> None:
+    gen = WalkGenerator(WalkParams.defaults())
+    gen.set_command(StepCommand(walk=True, stride_x=0.2, stride_y=0.03, turn=-0.2))
+    origin = 1_234_567_890_123
+    frames = ["", "o", "od", "odo", "odom", "world", "map_0", "a_frame", "walk_odom"]
+    for k in range(0, 1200, 7):  # 6 s: standing, starting, single and double support
+        t = k / 200.0
+        header = Header(stamp=pattern_stamp(origin, t), frame_id=frames[k % len(frames)])
+        sample = gen.sample(t)
+        expected = walk_target_msg(header, sample, origin)
+        assert deserialize_message(walk_target_cdr(header, sample, origin), WalkTarget) == expected
 
 
 def _big_endian(msg: WalkTarget) -> bytes:

@@ -38,6 +38,12 @@ def align(offset: int, size: int) -> int:
     return offset + (-(offset - _ORIGIN) % size)
 
 
+def pad(out: bytearray, size: int) -> None:
+    """Zero padding, so that the next field written into ``out`` (a message that starts with
+    the encapsulation header) is aligned to ``size``."""
+    out += bytes(align(len(out), size) - len(out))
+
+
 def header_end(data: bytes) -> int:
     """Offset just past the std_msgs/Header that starts a message: stamp (8 bytes), then
     ``frame_id`` (uint32 length, bytes, NUL)."""
@@ -74,7 +80,7 @@ def string_sequence(strings: Sequence[str]) -> bytes:
 def append_float64_sequence(out: bytearray, values: np.ndarray) -> None:
     """Append a sequence<float64> (count, then the values 8-aligned) to a message being
     written in ``out`` (which starts with the encapsulation header)."""
-    out += bytes(align(len(out), 4) - len(out))
+    pad(out, 4)
     out += _U32.pack(values.size)
-    out += bytes(align(len(out), 8) - len(out))
+    pad(out, 8)
     out += values.astype("<f8", copy=False).tobytes()

@@ -68,7 +68,7 @@ class JointStateWriter:
         """The message of header ``stamp`` (sec, nanosec) and ``frame_id``."""
         out = bytearray(cdr.ENCAPSULATION)
         out += cdr.header(stamp, frame_id)
-        out += bytes(cdr.align(len(out), 4) - len(out))
+        cdr.pad(out, 4)
         out += self._names
         for values in (position, velocity, effort):
             cdr.append_float64_sequence(out, values)

@@ -30,7 +30,7 @@ from lipm_common.ros_params import ParameterBinding
 from lipm_common.tick_stats import TickStats
 from lipm_walk_gen.generator import WalkGenerator
 from lipm_walk_gen.markers import footstep_markers, support_markers
-from lipm_walk_gen.messages import fill_walk_target, footstep_msg, pattern_stamp, point
+from lipm_walk_gen.messages import footstep_msg, pattern_stamp, point, walk_target_cdr
 from lipm_walk_gen.params import SPECS, WalkParams
 from lipm_walk_gen.pattern import PatternSample
 from lipm_walk_gen.pattern import StepCommand as CoreCommand
@@ -68,7 +68,6 @@ class WalkGeneratorNode(Node):
         self._timed_out = True
         self._footsteps_key: tuple | None = None
         self._placed_msgs: dict[int, FootstepMsg] = {}  # by step index
-        self._target_msg = WalkTarget()  # filled in place every tick
         self._marker_every = max(1, round(p.rate / MARKER_RATE))
         self.create_timer(1.0 / p.rate, self._on_tick)
         self.create_timer(1.0, self._publish_diagnostics)
@@ -145,8 +144,7 @@ class WalkGeneratorNode(Node):
         sample = self._gen.sample(t)
         stamp = pattern_stamp(self._start.nanoseconds, k / rate)
         header = Header(stamp=stamp, frame_id=self._binding.params.frame_id)
-        target = fill_walk_target(self._target_msg, header, sample, self._start.nanoseconds)
-        self._pub_target.publish(target)
+        self._pub_target.publish(walk_target_cdr(header, sample, self._start.nanoseconds))
         # The plotting and viewing topics cost only when someone listens.
         if self._pub_com.get_subscription_count():
             self._pub_com.publish(PointStamped(header=header, point=point(sample.com)))
