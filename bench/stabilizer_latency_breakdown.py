@@ -54,6 +54,7 @@ def main() -> int:
     from rclpy.qos import QoSProfile
 
     from lipm_common import cdr
+    from lipm_common.node_main import make_events_executor
     from lipm_stabilizer.stabilizer_node import StabilizerNode
 
     rclpy.init()
@@ -103,7 +104,7 @@ def main() -> int:
             probe_argv("publish-targets", str(sent_path), "--seconds", str(WARMUP + args.seconds)),
             env=env,
         )
-        executor = SingleThreadedExecutor()
+        executor = make_events_executor() or SingleThreadedExecutor()  # as the node's main
         executor.add_node(node)
         while publisher.poll() is None:
             executor.spin_once(timeout_sec=0.1)

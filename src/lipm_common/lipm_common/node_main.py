@@ -50,7 +50,8 @@ class StopSignals:
 _SPIN_SLICE = 0.1  # [s] longest wait of the EventsExecutor between checks for shutdown
 
 
-def _events_executor() -> Executor | None:
+def make_events_executor() -> Executor | None:
+    """rclpy's EventsExecutor, or None where this rclpy has none (rclpy.init first)."""
     try:
         from rclpy.experimental import EventsExecutor
     except ImportError:
@@ -65,7 +66,7 @@ def run(make_node: Callable[[], Node], name: str, *, events_executor: bool = Fal
     stop = StopSignals()  # before rclpy.init, so that rclpy's handlers chain to these
     rclpy.init(args=sys.argv)
     # The executor first: a signal during the node's construction then finds it complete.
-    events = _events_executor() if events_executor else None
+    events = make_events_executor() if events_executor else None
     executor = events or SingleThreadedExecutor()
     node: Node | None = None
     code = 0

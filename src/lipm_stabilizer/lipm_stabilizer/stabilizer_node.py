@@ -14,6 +14,7 @@ in place and published only when someone listens.
 
 from __future__ import annotations
 
+import time
 from array import array
 
 import numpy as np
@@ -182,7 +183,8 @@ class StabilizerNode(Node):
         return same
 
     def _on_target(self, data: bytes) -> None:
-        now = self.get_clock().now()
+        # plain clocks: a ROS Time from the node's clock costs several us twice a tick
+        arrival, began = time.time(), time.perf_counter()
         try:
             target, stamp, frame_id = take_walk_target(data)
         except ValueError as err:
@@ -212,7 +214,7 @@ class StabilizerNode(Node):
             _set_xyz(zmp.point, out.measured_zmp)
             self._pub_zmp.publish(zmp)
         self._last_diagnostics = out.diagnostics
-        self._stats.tick(now.nanoseconds * 1e-9, (self.get_clock().now() - now).nanoseconds * 1e-9)
+        self._stats.tick(arrival, time.perf_counter() - began)
 
     def _publish_diagnostics(self) -> None:
         values = {
