@@ -12,7 +12,7 @@ exits 2.
 A node on a latency budget (the stabilizer) asks for rclpy's EventsExecutor: its wait and
 dispatch are C++, about 0.1 ms (p50) to 0.25 ms (p99) less from a message's arrival to its
 callback than the SingleThreadedExecutor's Python loop on these machines. It is experimental in
-rclpy (Jazzy 7.1.5 and later have it; older releases fall back to the SingleThreadedExecutor),
+rclpy (Jazzy's 7.1.6, installed here, has it; an rclpy without it gets the SingleThreadedExecutor),
 and its ``spin()`` did not return on SIGINT here, so it is spun in slices of
 ``_SPIN_SLICE`` until the context shuts down.
 """
