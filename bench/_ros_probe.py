@@ -37,10 +37,11 @@ from pathlib import Path
 
 
 def _stamp_ns(data: bytes) -> int:
-    """Header stamp of a CDR-serialised message: encapsulation (4 bytes), int32 sec, uint32 ns."""
-    order = "little" if data[1] & 1 else "big"
-    sec = int.from_bytes(data[4:8], order, signed=True)
-    return sec * 1_000_000_000 + int.from_bytes(data[8:12], order)
+    """Header stamp [ns] of a plain little-endian CDR message (what the nodes publish)."""
+    from lipm_common import cdr
+
+    sec, nanosec = cdr.header_stamp(data)
+    return sec * 1_000_000_000 + nanosec
 
 
 def _message_type(topic: str):

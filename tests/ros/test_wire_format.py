@@ -78,9 +78,11 @@ def test_walk_target_bytes_decode_to_rclpys_target(msg: WalkTarget) -> None:
     data = serialize_message(msg)
     assert cdr.is_plain_little_endian(data)
     expected = target_from_msg(msg)
-    _assert_same_target(walk_target(data), expected)
-    target, stamp, frame_id = take_walk_target(data)
+    target, stamp, frame_id = walk_target(data)
     _assert_same_target(target, expected)
+    taken, taken_stamp, taken_frame = take_walk_target(data)
+    _assert_same_target(taken, expected)
+    assert (taken_stamp, taken_frame) == (stamp, frame_id)
     assert stamp == (msg.header.stamp.sec, msg.header.stamp.nanosec)
     assert frame_id == msg.header.frame_id
 

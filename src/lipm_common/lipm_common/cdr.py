@@ -44,20 +44,17 @@ def pad(out: bytearray, size: int) -> None:
     out += bytes(align(len(out), size) - len(out))
 
 
-def header_end(data: bytes) -> int:
-    """Offset just past the std_msgs/Header that starts a message: stamp (8 bytes), then
-    ``frame_id`` (uint32 length, bytes, NUL)."""
-    return _ORIGIN + 12 + _U32.unpack_from(data, _ORIGIN + 8)[0]
-
-
 def header_stamp(data: bytes) -> tuple[int, int]:
     """(sec, nanosec) of the std_msgs/Header that starts a message."""
     return _STAMP.unpack_from(data, _ORIGIN)
 
 
-def header_frame_id(data: bytes) -> str:
-    """``frame_id`` of the std_msgs/Header that starts a message."""
-    return data[_ORIGIN + 12 : header_end(data) - 1].decode()
+def read_header(data: bytes) -> tuple[tuple[int, int], str, int]:
+    """The std_msgs/Header that starts a message: its stamp (sec, nanosec), its ``frame_id``
+    (uint32 length, bytes, NUL) and the offset just past it. ``struct.error`` if the bytes
+    end first."""
+    end = _ORIGIN + 12 + _U32.unpack_from(data, _ORIGIN + 8)[0]
+    return header_stamp(data), data[_ORIGIN + 12 : end - 1].decode(), end
 
 
 def header(stamp: tuple[int, int], frame_id: str) -> bytes:

@@ -89,7 +89,7 @@ def take_walk_target(data: bytes) -> tuple[Target, tuple[int, int], str]:
     when it is plain little-endian CDR, else deserialised by rclpy. ``ValueError`` if it is
     malformed or not a valid target."""
     if cdr.is_plain_little_endian(data):
-        return walk_target(data), cdr.header_stamp(data), cdr.header_frame_id(data)
+        return walk_target(data)
     try:
         msg = deserialize_message(data, WalkTarget)
     except RuntimeError as err:  # rclpy's RMWError: bytes the middleware cannot read
@@ -192,25 +192,30 @@ class StabilizerNode(Node):
             self.get_logger().warn(f"rejected a walk_target: {err}", throttle_duration_sec=5.0)
             return
         out = self._core.update(target)
+        base_listened = self._pub_base.get_subscription_count() > 0  # the rest costs only then
+        zmp_listened = out.measured_zmp is not None and self._pub_zmp.get_subscription_count() > 0
+        header = None
+        if not self._raw_joints or base_listened or zmp_listened:
+            header = _header(stamp, frame_id)
         if self._raw_joints:
             self._pub_joints.publish(self._writer.write(stamp, frame_id, out.q, out.v, out.tau))
         else:
             joints = self._joints
-            joints.header = _header(stamp, frame_id)
+            joints.header = header
             joints.position = array("d", out.q.tobytes())
             joints.velocity = array("d", out.v.tobytes())
             joints.effort = array("d", out.tau.tobytes())
             self._pub_joints.publish(joints)
-        if self._pub_base.get_subscription_count():  # costs only when someone listens
+        if base_listened:
             base = self._base
-            base.header = _header(stamp, frame_id)
+            base.header = header
             _set_xyz(base.pose.position, out.base_position)
             o = base.pose.orientation
             o.x, o.y, o.z, o.w = out.base_orientation.tolist()
             self._pub_base.publish(base)
-        if out.measured_zmp is not None and self._pub_zmp.get_subscription_count():
+        if zmp_listened:
             zmp = self._zmp
-            zmp.header = _header(stamp, frame_id)
+            zmp.header = header
             _set_xyz(zmp.point, out.measured_zmp)
             self._pub_zmp.publish(zmp)
         self._last_diagnostics = out.diagnostics

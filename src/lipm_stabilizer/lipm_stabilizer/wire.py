@@ -24,21 +24,22 @@ _STEP_SUPPORT = struct.Struct("<IB")
 _VALUES = 31  # float64 from phase to base_orientation
 
 
-def walk_target(data: bytes) -> Target:
-    """The core's target of a plain little-endian CDR WalkTarget (``cdr.is_plain_little_endian``).
+def walk_target(data: bytes) -> tuple[Target, tuple[int, int], str]:
+    """The core's target, the header stamp (sec, nanosec) and frame of a plain little-endian
+    CDR WalkTarget (``cdr.is_plain_little_endian``).
 
     ``ValueError`` as ``Target`` raises it, or when the bytes are too short."""
     try:
-        offset = cdr.align(cdr.header_end(data), 4)
+        (sec, nanosec), frame_id, end = cdr.read_header(data)
+        offset = cdr.align(end, 4)
         _, support = _STEP_SUPPORT.unpack_from(data, offset)
-        sec, nanosec = cdr.header_stamp(data)
     except struct.error:
         raise ValueError(f"a WalkTarget of {len(data)} bytes is truncated") from None
     offset = cdr.align(offset + _STEP_SUPPORT.size, 8)
     if len(data) < offset + 8 * _VALUES:
         raise ValueError(f"a WalkTarget of {len(data)} bytes is truncated")
     x = np.frombuffer(data, "<f8", _VALUES, offset)
-    return Target(
+    target = Target(
         stamp=sec + nanosec * 1e-9,
         support=support,
         com=x[1:4],
@@ -49,6 +50,7 @@ def walk_target(data: bytes) -> Target:
         right_foot=(x[20:23], x[23:27]),
         base_orientation=x[27:31],
     )
+    return target, (sec, nanosec), frame_id
 
 
 class JointStateWriter:
