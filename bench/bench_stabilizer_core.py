@@ -14,8 +14,8 @@ from pathlib import Path
 import numpy as np
 
 REPO = Path(__file__).resolve().parents[1]
-for _path in ("src/lipm_common", "src/lipm_walk_gen", "src/lipm_stabilizer", "tests/stabilizer",
-              "bench"):
+# lipm_stabilizer from install/ (scripts/env.sh): its compiled kernels exist only in the build
+for _path in ("src/lipm_common", "src/lipm_walk_gen", "tests/stabilizer", "bench"):
     sys.path.insert(0, str(REPO / _path))
 
 from _bench_common import emit_summary, machine_note  # noqa: E402

@@ -7,6 +7,12 @@
   <maintainer email="lipm-walk@example.com">lipm walk team</maintainer>
   <license>Apache-2.0</license>
 
+  <!-- the compiled kernels (cpp/): built against Pinocchio's C++ API -->
+  <build_depend>pinocchio</build_depend>
+  <build_depend>eigen</build_depend>
+  <build_depend>python3-dev</build_depend>
+  <build_depend>python3-numpy</build_depend>
+
   <exec_depend>rclpy</exec_depend>
   <exec_depend>lipm_common</exec_depend>
   <exec_depend>lipm_msgs</exec_depend>

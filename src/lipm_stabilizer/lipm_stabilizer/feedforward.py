@@ -17,31 +17,23 @@ therefore corrected to cancel it exactly: in single support the support foot's w
 one the base rows determine; in double support the correction is shared by load (the
 least-norm correction weighted by each foot's share), so the torques realise the planned
 motion of every body.
+
+The share and split of the wrench are here; the Pinocchio part (RNEA, the Jacobians, the
+base-row correction) runs compiled (``cpp/feed_forward.cpp``).
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
-from scipy.linalg import lapack
 
+from . import _native
 from .robot_model import RobotModel
 from .vec3 import cross
 
 SUPPORT_DOUBLE, SUPPORT_LEFT, SUPPORT_RIGHT = 0, 1, 2
-_LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
-
-
-def _solve(A: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """A x = b by LU with partial pivoting (LAPACK gesv, as numpy.linalg.solve, without its
-    Python-side checks: a third of the cost on a 6 x 6 system)."""
-    _, _, x, info = lapack.dgesv(A, b)
-    if info != 0:
-        raise np.linalg.LinAlgError("singular base Jacobian")
-    return x
 
 
 def left_share(zmp: np.ndarray, left: np.ndarray, right: np.ndarray) -> float:
@@ -97,8 +89,10 @@ class FeedForward:
         self._robot = robot
         self._m = robot.full
         self._d = self._m.createData()
-        self._limits = self._m.effortLimit[6:].copy()
-        self._neg_limits = -self._limits
+        self._kernel = _native.FeedForward(
+            self._m, self._d, robot.left_frame_full, robot.right_frame_full,
+            self._m.effortLimit[6:],
+        )
         self._gravity = self._m.gravity.linear.copy()
 
     def placement(self, frame_id: int) -> pin.SE3:
@@ -115,44 +109,8 @@ class FeedForward:
         com_acceleration: np.ndarray,
     ) -> FeedForwardResult:
         """Torques for the whole-body state (q, v, a) with the plan's contact wrenches."""
-        m, d, r = self._m, self._d, self._robot
-        force = r.mass * (com_acceleration - self._gravity)
-        pin.computeJointJacobians(m, d, q)
-        frames = (r.left_frame_full, r.right_frame_full)
-        origins = [pin.updateFramePlacement(m, d, f).translation for f in frames]
-        shares = load_shares(support, zmp, origins[0], origins[1])
-        wrenches = list(split_contact_wrench(shares, zmp, force, origins[0], origins[1]))
-        tau = pin.rnea(m, d, q, v, a).copy()
-        jacobians = [pin.getFrameJacobian(m, d, fid, _LWA) for fid in frames]
-        for J, w in zip(jacobians, wrenches, strict=True):
-            tau -= J.T @ w
-        base = tau[:6]
-        residual = math.sqrt(float(base @ base))
-        # base rows: sum_i J_i,base' (share_i dw_i) = tau_base, least norm in dw: with
-        # B_i = J_i,base (6 x 6, invertible for a free flyer), share_i dw_i = share_i^2 B_i y,
-        # (sum_i share_i^2 B_i' B_i) y = tau_base; one loaded foot: B' (dw) = tau_base
-        loaded = [i for i in (0, 1) if shares[i] > 0.0]
-        if len(loaded) == 1:
-            i = loaded[0]
-            corrections = [(i, _solve(jacobians[i][:, :6].T, base))]
-        else:
-            blocks = [jacobians[i][:, :6] for i in loaded]
-            normal = sum(shares[i] ** 2 * (B.T @ B) for i, B in zip(loaded, blocks, strict=True))
-            y = _solve(normal, base)
-            corrections = [
-                (i, shares[i] ** 2 * (B @ y)) for i, B in zip(loaded, blocks, strict=True)
-            ]
-        for i, dw in corrections:
-            wrenches[i] = wrenches[i] + dw
-            tau -= jacobians[i].T @ dw
-        joints = tau[6:]
-        ratio = np.abs(joints) / self._limits
-        clipped = np.minimum(np.maximum(joints, self._neg_limits), self._limits)  # np.clip
-        return FeedForwardResult(
-            tau=clipped,
-            left_wrench=wrenches[0],
-            right_wrench=wrenches[1],
-            worst_effort_ratio=float(ratio.max()),
-            effort_clipped=int(np.count_nonzero(ratio > 1.0)),
-            base_residual=residual,
-        )
+        force = self._robot.mass * (com_acceleration - self._gravity)
+        left, right = self._kernel.kinematics(q)
+        shares = load_shares(support, zmp, left, right)
+        wrenches = split_contact_wrench(shares, zmp, force, left, right)
+        return FeedForwardResult(*self._kernel.torques(v, a, *shares, *wrenches))

@@ -8,6 +8,7 @@ the pure feed-forward IK (bit-for-bit when no sensor data ever arrived).
 
 from __future__ import annotations
 
+import itertools
 import math
 import time
 from dataclasses import dataclass
@@ -43,11 +44,6 @@ def _unit_quaternion(value: Any, name: str) -> np.ndarray:
     return quat / size
 
 
-def _pose(value: Any, name: str) -> tuple[np.ndarray, np.ndarray]:
-    pos, quat = value
-    return _vector(pos, 3, f"{name} position"), _unit_quaternion(quat, name)
-
-
 def _rotation(quat_xyzw: np.ndarray) -> np.ndarray:
     """Rotation matrix of a unit quaternion x, y, z, w: Eigen's formula, on floats."""
     x, y, z, w = quat_xyzw.tolist()
@@ -69,6 +65,27 @@ def _yaw(quat_xyzw: np.ndarray) -> float:
     x, y, z, w = quat_xyzw.tolist()
     ty, tz = 2.0 * y, 2.0 * z
     return math.atan2(ty * x + tz * w, 1.0 - (ty * y + tz * z))
+
+
+# Target's vector fields in order: (field, part, size). Their 30 numbers in this order are
+# ``Target.of_values``'s input, and the layout of lipm_msgs/WalkTarget from com on.
+_LAYOUT = (
+    ("com", None, 3),
+    ("com_velocity", None, 3),
+    ("com_acceleration", None, 3),
+    ("zmp", None, 3),
+    ("left_foot", "position", 3),
+    ("left_foot", "orientation", 4),
+    ("right_foot", "position", 3),
+    ("right_foot", "orientation", 4),
+    ("base_orientation", None, 4),
+)
+_STOPS = list(itertools.accumulate(size for _, _, size in _LAYOUT))
+_SPANS = [  # (field, start, stop) in those numbers
+    (field, stop - size, stop) for (field, _, size), stop in zip(_LAYOUT, _STOPS, strict=True)
+]
+_QUATERNIONS = [span for span in _SPANS if span[2] - span[1] == 4]
+TARGET_VALUES = _STOPS[-1]
 
 
 @dataclass(frozen=True)
@@ -104,21 +121,59 @@ class Target:
             base_orientation=sample.base_orientation,
         )
 
+    @classmethod
+    def of_values(cls, stamp: float, support: int, values: np.ndarray) -> Target:
+        """The target of the ``TARGET_VALUES`` numbers of its vector fields in ``_LAYOUT``
+        order (a raw WalkTarget's own): validated as a whole, without the per-field
+        conversions (a fifth of their cost)."""
+        target = object.__new__(cls)
+        target._settle(stamp, support, values)
+        return target
+
     def __post_init__(self) -> None:
-        if not math.isfinite(self.stamp):
-            raise ValueError(f"stamp must be finite (got {self.stamp})")
-        if self.support not in _SUPPORTS:
-            raise ValueError(f"support must be 0, 1 or 2 (got {self.support!r})")
-        put = object.__setattr__
-        put(self, "com", _vector(self.com, 3, "com"))
-        put(self, "com_velocity", _vector(self.com_velocity, 3, "com_velocity"))
-        put(self, "com_acceleration", _vector(self.com_acceleration, 3, "com_acceleration"))
-        put(self, "zmp", _vector(self.zmp, 3, "zmp"))
-        put(self, "left_foot", _pose(self.left_foot, "left_foot"))
-        put(self, "right_foot", _pose(self.right_foot, "right_foot"))
-        put(self, "base_orientation", _unit_quaternion(self.base_orientation, "base_orientation"))
-        if self.com[2] - self.zmp[2] < 0.05:
+        parts = []
+        for field, part, size in _LAYOUT:
+            value = getattr(self, field)
+            name = field
+            if part == "position":
+                value, name = value[0], f"{field} position"
+            elif part == "orientation":
+                value = value[1]
+            arr = np.asarray(value, dtype=float).reshape(-1)
+            if arr.size != size:
+                raise ValueError(f"{name} must be {size} finite numbers (got {value!r})")
+            parts.append(arr)
+        self._settle(self.stamp, self.support, np.concatenate(parts))
+
+    def _settle(self, stamp: float, support: int, values: np.ndarray) -> None:
+        """Check ``values`` (``_LAYOUT``), normalize the quaternions and set every field."""
+        if not math.isfinite(stamp):
+            raise ValueError(f"stamp must be finite (got {stamp})")
+        if support not in _SUPPORTS:
+            raise ValueError(f"support must be 0, 1 or 2 (got {support!r})")
+        listed = values.tolist()
+        if not finite(listed):
+            bad = next(field for field, a, b in _SPANS if not finite(listed[a:b]))
+            raise ValueError(f"{bad} must be finite (got {values!r})")
+        x = values.copy()
+        for field, a, b in _QUATERNIONS:
+            qx, qy, qz, qw = listed[a:b]
+            size = math.sqrt(qx * qx + qy * qy + qz * qz + qw * qw)
+            if abs(size - 1.0) > 0.1:
+                raise ValueError(f"{field} must be a unit quaternion x, y, z, w (norm {size:.3g})")
+            x[a:b] /= size
+        if listed[2] - listed[11] < 0.05:
             raise ValueError("com must be at least 5 cm above the zmp")
+        put = object.__setattr__
+        put(self, "stamp", stamp)
+        put(self, "support", support)
+        put(self, "com", x[0:3])
+        put(self, "com_velocity", x[3:6])
+        put(self, "com_acceleration", x[6:9])
+        put(self, "zmp", x[9:12])
+        put(self, "left_foot", (x[12:15], x[15:19]))
+        put(self, "right_foot", (x[19:22], x[22:26]))
+        put(self, "base_orientation", x[26:30])
 
 
 @dataclass(frozen=True)

@@ -18,10 +18,10 @@ import numpy as np
 
 from lipm_common import cdr
 
-from .stabilizer import Target
+from .stabilizer import TARGET_VALUES, Target
 
 _STEP_SUPPORT = struct.Struct("<IB")
-_VALUES = 31  # float64 from phase to base_orientation
+_VALUES = 1 + TARGET_VALUES  # float64 from phase to base_orientation
 
 
 def walk_target(data: bytes) -> tuple[Target, tuple[int, int], str]:
@@ -39,18 +39,7 @@ def walk_target(data: bytes) -> tuple[Target, tuple[int, int], str]:
     if len(data) < offset + 8 * _VALUES:
         raise ValueError(f"a WalkTarget of {len(data)} bytes is truncated")
     x = np.frombuffer(data, "<f8", _VALUES, offset)
-    target = Target(
-        stamp=sec + nanosec * 1e-9,
-        support=support,
-        com=x[1:4],
-        com_velocity=x[4:7],
-        com_acceleration=x[7:10],
-        zmp=x[10:13],
-        left_foot=(x[13:16], x[16:20]),
-        right_foot=(x[20:23], x[23:27]),
-        base_orientation=x[27:31],
-    )
-    return target, (sec, nanosec), frame_id
+    return Target.of_values(sec + nanosec * 1e-9, support, x[1:]), (sec, nanosec), frame_id
 
 
 class JointStateWriter:
