@@ -145,24 +145,32 @@ def test_other_encodings_go_through_rclpy(msg: WalkTarget) -> None:
 @settings(max_examples=100, deadline=None)
 @given(
     st.lists(st.text(ros_text, max_size=12), max_size=6),
-    frame_ids,
-    st.integers(0, 2**31 - 1),
-    st.integers(0, 999_999_999),
+    st.lists(frame_ids, min_size=1, max_size=3),
     st.data(),
 )
 def test_joint_state_bytes_read_back_as_the_message(
-    names: list[str], frame_id: str, sec: int, nanosec: int, data: st.DataObject
+    names: list[str], frames: list[str], data: st.DataObject
 ) -> None:
+    """One writer, messages of one to three frame ids in turn (the writer keeps the fixed
+    pieces of the last frame id): each reads back as the message intended."""
+    writer = JointStateWriter(names)
     values = st.lists(finite, min_size=len(names), max_size=len(names))
-    q, v, tau = (np.array(data.draw(values), dtype=float) for _ in range(3))
-    back = deserialize_message(
-        JointStateWriter(names).write((sec, nanosec), frame_id, q, v, tau), JointState
-    )
-    assert (back.header.stamp.sec, back.header.stamp.nanosec) == (sec, nanosec)
-    assert back.header.frame_id == frame_id
-    assert back.name == names
-    for got, want in zip((back.position, back.velocity, back.effort), (q, v, tau), strict=True):
-        np.testing.assert_array_equal(np.array(got), want)
+    for frame_id in frames:
+        stamp = (data.draw(st.integers(0, 2**31 - 1)), data.draw(st.integers(0, 999_999_999)))
+        q, v, tau = (np.array(data.draw(values), dtype=float) for _ in range(3))
+        back = deserialize_message(writer.write(stamp, frame_id, q, v, tau), JointState)
+        assert (back.header.stamp.sec, back.header.stamp.nanosec) == stamp
+        assert back.header.frame_id == frame_id
+        assert back.name == names
+        for got, want in zip((back.position, back.velocity, back.effort), (q, v, tau),
+                             strict=True):
+            np.testing.assert_array_equal(np.array(got), want)
+
+
+def test_joint_state_writer_refuses_a_wrong_number_of_values() -> None:
+    writer = JointStateWriter(["a", "b"])
+    with pytest.raises(ValueError, match="2 values"):
+        writer.write((0, 0), "odom", np.zeros(2), np.zeros(3), np.zeros(2))
 
 
 def test_truncated_or_invalid_walk_targets_are_value_errors() -> None:

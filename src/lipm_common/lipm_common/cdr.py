@@ -19,8 +19,6 @@ from __future__ import annotations
 import struct
 from collections.abc import Sequence
 
-import numpy as np
-
 ENCAPSULATION = b"\x00\x01\x00\x00"  # CDR_LE, no options
 _ORIGIN = len(ENCAPSULATION)  # alignment is counted from here
 _U32 = struct.Struct("<I")
@@ -57,6 +55,11 @@ def read_header(data: bytes) -> tuple[tuple[int, int], str, int]:
     return header_stamp(data), data[_ORIGIN + 12 : end - 1].decode(), end
 
 
+def stamp(stamp: tuple[int, int]) -> bytes:
+    """A builtin_interfaces/Time of (sec, nanosec) (4-aligned, as a Header's first field)."""
+    return _STAMP.pack(*stamp)
+
+
 def header(stamp: tuple[int, int], frame_id: str) -> bytes:
     """A std_msgs/Header of ``stamp`` (sec, nanosec), as the first field of a message."""
     encoded = frame_id.encode() + b"\x00"
@@ -74,10 +77,10 @@ def string_sequence(strings: Sequence[str]) -> bytes:
     return bytes(out)
 
 
-def append_float64_sequence(out: bytearray, values: np.ndarray) -> None:
-    """Append a sequence<float64> (count, then the values 8-aligned) to a message being
-    written in ``out`` (which starts with the encapsulation header)."""
+def start_float64_sequence(out: bytearray, count: int) -> None:
+    """Append what precedes the values of a sequence<float64> of ``count`` (the count, then
+    padding to 8) to a message being written in ``out`` (which starts with the encapsulation
+    header)."""
     pad(out, 4)
-    out += _U32.pack(values.size)
+    out += _U32.pack(count)
     pad(out, 8)
-    out += values.astype("<f8", copy=False).tobytes()

@@ -10,6 +10,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include "kernels.hpp"
@@ -40,6 +41,9 @@ class WholeBodyIK {
     const Model &m = b_.m;
     nv_ = static_cast<int>(m.nv);
     nj_ = nv_ - 6;
+    // q[7:] and v[6:] are the same joints: a free flyer, then one coordinate per leg DoF
+    if (m.nq != m.nv + 1)
+      throw std::invalid_argument("WholeBodyIK: a free flyer and 1-DoF leg joints only");
     if (w_.size() != 18 || vmax_.size() != nv_ || q_ref_.size() != m.nq)
       throw std::invalid_argument("WholeBodyIK: weights, velocity limits or q_ref mis-sized");
     qmin_ = m.lowerPositionLimit.tail(nj_);

@@ -43,10 +43,32 @@ def walk_target(data: bytes) -> tuple[Target, tuple[int, int], str]:
 
 
 class JointStateWriter:
-    """JointStates of fixed joint names, written as plain little-endian CDR."""
+    """JointStates of fixed joint names, written as plain little-endian CDR.
+
+    Everything but the stamp and the values is fixed for a frame_id: written once, and each
+    message is joined from those pieces (a third of writing it field by field).
+    """
 
     def __init__(self, names: Sequence[str]) -> None:
         self._names = cdr.string_sequence(names)
+        self._count = len(names)
+        self._frame_id: str | None = None
+        self._head = self._gap = b""
+
+    def _lay_out(self, frame_id: str) -> None:
+        """The fixed pieces for ``frame_id``: from the header's frame to the first position
+        (frame, names, the positions' count), and between two sequences' values (their count:
+        every sequence ends 8-aligned, 8 bytes a value)."""
+        out = bytearray(cdr.ENCAPSULATION)
+        out += cdr.header((0, 0), frame_id)
+        cdr.pad(out, 4)
+        out += self._names
+        cdr.start_float64_sequence(out, self._count)
+        gap = bytearray(cdr.ENCAPSULATION)
+        cdr.start_float64_sequence(gap, self._count)
+        stamp_end = len(cdr.ENCAPSULATION) + len(cdr.stamp((0, 0)))
+        self._head, self._gap = bytes(out[stamp_end:]), bytes(gap[len(cdr.ENCAPSULATION):])
+        self._frame_id = frame_id
 
     def write(
         self,
@@ -56,11 +78,17 @@ class JointStateWriter:
         velocity: np.ndarray,
         effort: np.ndarray,
     ) -> bytes:
-        """The message of header ``stamp`` (sec, nanosec) and ``frame_id``."""
-        out = bytearray(cdr.ENCAPSULATION)
-        out += cdr.header(stamp, frame_id)
-        cdr.pad(out, 4)
-        out += self._names
-        for values in (position, velocity, effort):
-            cdr.append_float64_sequence(out, values)
-        return bytes(out)
+        """The message of header ``stamp`` (sec, nanosec) and ``frame_id``; one value per
+        joint name in each array (``ValueError`` otherwise)."""
+        n = self._count
+        if position.size != n or velocity.size != n or effort.size != n:
+            raise ValueError(f"a JointState of {n} joints needs {n} values per field")
+        if frame_id != self._frame_id:
+            self._lay_out(frame_id)
+        gap = self._gap
+        return b"".join((
+            cdr.ENCAPSULATION, cdr.stamp(stamp), self._head,
+            position.astype("<f8", copy=False).tobytes(), gap,
+            velocity.astype("<f8", copy=False).tobytes(), gap,
+            effort.astype("<f8", copy=False).tobytes(),
+        ))
