@@ -11,6 +11,7 @@ from __future__ import annotations
 import itertools
 import math
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -122,12 +123,12 @@ class Target:
         )
 
     @classmethod
-    def of_values(cls, stamp: float, support: int, values: np.ndarray) -> Target:
+    def of_values(cls, stamp: float, support: int, values: Sequence[float]) -> Target:
         """The target of the ``TARGET_VALUES`` numbers of its vector fields in ``_LAYOUT``
         order (a raw WalkTarget's own): validated as a whole, without the per-field
         conversions (a fifth of their cost)."""
         target = object.__new__(cls)
-        target._settle(stamp, support, values)
+        target._settle(stamp, support, list(values))
         return target
 
     def __post_init__(self) -> None:
@@ -143,27 +144,27 @@ class Target:
             if arr.size != size:
                 raise ValueError(f"{name} must be {size} finite numbers (got {value!r})")
             parts.append(arr)
-        self._settle(self.stamp, self.support, np.concatenate(parts))
+        self._settle(self.stamp, self.support, np.concatenate(parts).tolist())
 
-    def _settle(self, stamp: float, support: int, values: np.ndarray) -> None:
-        """Check ``values`` (``_LAYOUT``), normalize the quaternions and set every field."""
+    def _settle(self, stamp: float, support: int, values: list[float]) -> None:
+        """Check ``values`` (``_LAYOUT``), normalize the quaternions (in place) and set every
+        field."""
         if not math.isfinite(stamp):
             raise ValueError(f"stamp must be finite (got {stamp})")
         if support not in _SUPPORTS:
             raise ValueError(f"support must be 0, 1 or 2 (got {support!r})")
-        listed = values.tolist()
-        if not finite(listed):
-            bad = next(field for field, a, b in _SPANS if not finite(listed[a:b]))
+        if not finite(values):
+            bad = next(field for field, a, b in _SPANS if not finite(values[a:b]))
             raise ValueError(f"{bad} must be finite (got {values!r})")
-        x = values.copy()
         for field, a, b in _QUATERNIONS:
-            qx, qy, qz, qw = listed[a:b]
+            qx, qy, qz, qw = values[a:b]
             size = math.sqrt(qx * qx + qy * qy + qz * qz + qw * qw)
             if abs(size - 1.0) > 0.1:
                 raise ValueError(f"{field} must be a unit quaternion x, y, z, w (norm {size:.3g})")
-            x[a:b] /= size
-        if listed[2] - listed[11] < 0.05:
+            values[a:b] = qx / size, qy / size, qz / size, qw / size
+        if values[2] - values[11] < 0.05:
             raise ValueError("com must be at least 5 cm above the zmp")
+        x = np.array(values)
         put = object.__setattr__
         put(self, "stamp", stamp)
         put(self, "support", support)

@@ -21,7 +21,7 @@ from lipm_common import cdr
 from .stabilizer import TARGET_VALUES, Target
 
 _STEP_SUPPORT = struct.Struct("<IB")
-_VALUES = 1 + TARGET_VALUES  # float64 from phase to base_orientation
+_VALUES = struct.Struct(f"<{1 + TARGET_VALUES}d")  # float64 from phase to base_orientation
 
 
 def walk_target(data: bytes) -> tuple[Target, tuple[int, int], str]:
@@ -33,13 +33,10 @@ def walk_target(data: bytes) -> tuple[Target, tuple[int, int], str]:
         (sec, nanosec), frame_id, end = cdr.read_header(data)
         offset = cdr.align(end, 4)
         _, support = _STEP_SUPPORT.unpack_from(data, offset)
+        values = _VALUES.unpack_from(data, cdr.align(offset + _STEP_SUPPORT.size, 8))
     except struct.error:
         raise ValueError(f"a WalkTarget of {len(data)} bytes is truncated") from None
-    offset = cdr.align(offset + _STEP_SUPPORT.size, 8)
-    if len(data) < offset + 8 * _VALUES:
-        raise ValueError(f"a WalkTarget of {len(data)} bytes is truncated")
-    x = np.frombuffer(data, "<f8", _VALUES, offset)
-    return Target.of_values(sec + nanosec * 1e-9, support, x[1:]), (sec, nanosec), frame_id
+    return Target.of_values(sec + nanosec * 1e-9, support, values[1:]), (sec, nanosec), frame_id
 
 
 class JointStateWriter:
