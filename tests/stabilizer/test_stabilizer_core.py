@@ -186,6 +186,37 @@ def test_target_jump_is_rate_limited() -> None:
     assert out.diagnostics["velocity_limited"]
 
 
+def test_compiled_kernels_refuse_models_and_settings_they_cannot_use() -> None:
+    """The compiled IK reads q[7:] and v[6:] as the same joints (a free flyer, then 1-DoF
+    joints) and indexes frames by id: anything else is a ValueError, never a solve out of
+    bounds."""
+    from lipm_stabilizer import _native
+
+    ball = pin.Model()
+    root = ball.addJoint(0, pin.JointModelFreeFlyer(), pin.SE3.Identity(), "root")
+    ball.addJoint(root, pin.JointModelSpherical(), pin.SE3.Identity(), "ball")
+    robot = make().robot
+    m = robot.reduced
+    settings = (1e-3, 1e-6, 1e-2, 1, 10)
+    good = (robot.left.frame_id, robot.right.frame_id, robot.q_ref_reduced, np.ones(m.nv),
+            np.ones(18))
+    _native.WholeBodyIK(m, m.createData(), *good, *settings)
+    with pytest.raises(ValueError, match="1-DoF"):
+        _native.WholeBodyIK(ball, ball.createData(), 0, 0, pin.neutral(ball), np.ones(ball.nv),
+                            np.ones(18), *settings)
+    with pytest.raises(ValueError, match="mis-sized"):
+        _native.WholeBodyIK(m, m.createData(), *good[:4], np.ones(17), *settings)
+    with pytest.raises(ValueError, match="foot frame"):
+        _native.WholeBodyIK(m, m.createData(), len(m.frames), *good[1:], *settings)
+    full = robot.full
+    with pytest.raises(ValueError, match="effort limit"):
+        _native.FeedForward(full, full.createData(), robot.left_frame_full,
+                            robot.right_frame_full, np.ones(3))
+    with pytest.raises(ValueError, match="foot frame"):
+        _native.FeedForward(full, full.createData(), len(full.frames), robot.right_frame_full,
+                            np.ones(full.nv - 6))
+
+
 def test_bad_targets_are_refused() -> None:
     t = SyntheticWalk([]).target(0.0)
     with pytest.raises(ValueError, match="finite"):

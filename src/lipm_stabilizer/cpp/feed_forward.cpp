@@ -34,6 +34,8 @@ class FeedForward {
     const Model &m = b_.m;
     if (limits_.size() != m.nv - 6)
       throw std::invalid_argument("FeedForward: one effort limit per actuated joint");
+    if (left >= m.frames.size() || right >= m.frames.size())
+      throw std::invalid_argument("FeedForward: no such foot frame in the model");
     for (auto &J : J_) J.setZero(6, m.nv);
   }
 

@@ -46,6 +46,8 @@ class WholeBodyIK {
       throw std::invalid_argument("WholeBodyIK: a free flyer and 1-DoF leg joints only");
     if (w_.size() != 18 || vmax_.size() != nv_ || q_ref_.size() != m.nq)
       throw std::invalid_argument("WholeBodyIK: weights, velocity limits or q_ref mis-sized");
+    if (lf_ >= m.frames.size() || rf_ >= m.frames.size())
+      throw std::invalid_argument("WholeBodyIK: no such foot frame in the model");
     qmin_ = m.lowerPositionLimit.tail(nj_);
     qmax_ = m.upperPositionLimit.tail(nj_);
     J_.setZero(18, nv_);
