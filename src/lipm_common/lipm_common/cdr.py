@@ -55,15 +55,16 @@ def read_header(data: bytes) -> tuple[tuple[int, int], str, int]:
     return header_stamp(data), data[_ORIGIN + 12 : end - 1].decode(), end
 
 
-def stamp(stamp: tuple[int, int]) -> bytes:
-    """A builtin_interfaces/Time of (sec, nanosec) (4-aligned, as a Header's first field)."""
-    return _STAMP.pack(*stamp)
+def stamp(time: tuple[int, int]) -> bytes:
+    """A builtin_interfaces/Time of ``time`` (sec, nanosec) (4-aligned, as a Header's first
+    field)."""
+    return _STAMP.pack(*time)
 
 
-def header(stamp: tuple[int, int], frame_id: str) -> bytes:
-    """A std_msgs/Header of ``stamp`` (sec, nanosec), as the first field of a message."""
+def header(time: tuple[int, int], frame_id: str) -> bytes:
+    """A std_msgs/Header of stamp ``time`` (sec, nanosec), as the first field of a message."""
     encoded = frame_id.encode() + b"\x00"
-    return _STAMP.pack(*stamp) + _U32.pack(len(encoded)) + encoded
+    return stamp(time) + _U32.pack(len(encoded)) + encoded
 
 
 def string_sequence(strings: Sequence[str]) -> bytes:

@@ -89,6 +89,18 @@ _QUATERNIONS = [span for span in _SPANS if span[2] - span[1] == 4]
 TARGET_VALUES = _STOPS[-1]
 
 
+def _places() -> tuple[tuple[str, slice | tuple[slice, slice]], ...]:
+    """Each Target field's place in those numbers: a slice, or (position, orientation)."""
+    places: dict[str, list[slice]] = {}
+    for field, a, b in _SPANS:
+        places.setdefault(field, []).append(slice(a, b))
+    return tuple((f, s[0] if len(s) == 1 else (s[0], s[1])) for f, s in places.items())
+
+
+_PLACES = _places()
+_COM_Z, _ZMP_Z = (next(a for f, a, _ in _SPANS if f == name) + 2 for name in ("com", "zmp"))
+
+
 @dataclass(frozen=True)
 class Target:
     """One walk-target sample (the core's view of lipm_msgs/WalkTarget).
@@ -162,19 +174,14 @@ class Target:
             if abs(size - 1.0) > 0.1:
                 raise ValueError(f"{field} must be a unit quaternion x, y, z, w (norm {size:.3g})")
             values[a:b] = qx / size, qy / size, qz / size, qw / size
-        if values[2] - values[11] < 0.05:
+        if values[_COM_Z] - values[_ZMP_Z] < 0.05:
             raise ValueError("com must be at least 5 cm above the zmp")
         x = np.array(values)
         put = object.__setattr__
         put(self, "stamp", stamp)
         put(self, "support", support)
-        put(self, "com", x[0:3])
-        put(self, "com_velocity", x[3:6])
-        put(self, "com_acceleration", x[6:9])
-        put(self, "zmp", x[9:12])
-        put(self, "left_foot", (x[12:15], x[15:19]))
-        put(self, "right_foot", (x[19:22], x[22:26]))
-        put(self, "base_orientation", x[26:30])
+        for field, place in _PLACES:
+            put(self, field, x[place] if type(place) is slice else (x[place[0]], x[place[1]]))
 
 
 @dataclass(frozen=True)
