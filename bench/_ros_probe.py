@@ -158,9 +158,8 @@ def publish_targets(args: argparse.Namespace) -> int:
     import rclpy
     from lipm_msgs.msg import WalkTarget
     from rclpy.qos import QoSProfile
-    from std_msgs.msg import Header
 
-    from lipm_walk_gen.messages import pattern_stamp, walk_target_cdr
+    from lipm_walk_gen.messages import stamp_parts, walk_target_cdr
 
     samples = _walk_samples(args.seconds, args.rate)
     rclpy.init()
@@ -174,10 +173,7 @@ def publish_targets(args: argparse.Namespace) -> int:
         return 1
     time.sleep(0.5)  # let discovery settle on both sides
     origin = time.time_ns()
-    messages = [
-        walk_target_cdr(Header(stamp=pattern_stamp(origin, s.t), frame_id="odom"), s, origin)
-        for s in samples
-    ]
+    messages = [walk_target_cdr(stamp_parts(origin, s.t), "odom", s, origin) for s in samples]
     stamps = [origin + round(s.t * 1e9) for s in samples]
     sent: list[int] = []
     sent_real: list[int] = []

@@ -23,7 +23,7 @@ from lipm_stabilizer.stabilizer import Target
 from lipm_stabilizer.stabilizer_node import take_walk_target, target_from_msg
 from lipm_stabilizer.wire import JointStateWriter, walk_target
 from lipm_walk_gen.generator import WalkGenerator
-from lipm_walk_gen.messages import pattern_stamp, walk_target_cdr, walk_target_msg
+from lipm_walk_gen.messages import pattern_stamp, stamp_parts, walk_target_cdr, walk_target_msg
 from lipm_walk_gen.params import WalkParams
 from lipm_walk_gen.pattern import StepCommand
 
@@ -97,7 +97,8 @@ def test_walk_generator_bytes_are_its_messages() -> None:
         header = Header(stamp=pattern_stamp(origin, t), frame_id=frames[k % len(frames)])
         sample = gen.sample(t)
         expected = walk_target_msg(header, sample, origin)
-        assert deserialize_message(walk_target_cdr(header, sample, origin), WalkTarget) == expected
+        data = walk_target_cdr(stamp_parts(origin, t), header.frame_id, sample, origin)
+        assert deserialize_message(data, WalkTarget) == expected
 
 
 def _big_endian(msg: WalkTarget) -> bytes:

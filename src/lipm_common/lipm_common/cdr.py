@@ -25,6 +25,16 @@ _U32 = struct.Struct("<I")
 _STAMP = struct.Struct("<iI")  # builtin_interfaces/Time: int32 sec, uint32 nanosec
 
 
+# lipm_msgs/WalkTarget after its std_msgs/Header, written by the walk generator and read by the
+# stabilizer: uint32 step_index, uint8 support | float64 phase, com, com_velocity,
+# com_acceleration, zmp, left_foot, right_foot (position, orientation x y z w), base_orientation
+# | next_footstep: uint32 index, uint8 side | float64 pose (7), builtin_interfaces/Time touchdown.
+# Each group starts at its own alignment (4, 8, 4, 8).
+WALK_TARGET_INDEX = struct.Struct("<IB")  # also next_footstep's index and side
+WALK_TARGET_VALUES = struct.Struct("<31d")
+WALK_TARGET_FOOTSTEP = struct.Struct("<7diI")
+
+
 def is_plain_little_endian(data: bytes) -> bool:
     """Whether ``data`` is plain little-endian CDR (the layout these helpers read)."""
     return data[:2] == ENCAPSULATION[:2]

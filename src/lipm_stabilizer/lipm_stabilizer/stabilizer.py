@@ -86,7 +86,6 @@ _SPANS = [  # (field, start, stop) in those numbers
     (field, stop - size, stop) for (field, _, size), stop in zip(_LAYOUT, _STOPS, strict=True)
 ]
 _QUATERNIONS = [span for span in _SPANS if span[2] - span[1] == 4]
-TARGET_VALUES = _STOPS[-1]
 
 
 def _places() -> tuple[tuple[str, slice | tuple[slice, slice]], ...]:
@@ -136,8 +135,8 @@ class Target:
 
     @classmethod
     def of_values(cls, stamp: float, support: int, values: Sequence[float]) -> Target:
-        """The target of the ``TARGET_VALUES`` numbers of its vector fields in ``_LAYOUT``
-        order (a raw WalkTarget's own): validated as a whole, without the per-field
+        """The target of the 30 numbers of its vector fields in ``_LAYOUT`` order (a raw
+        WalkTarget's own): validated as a whole, without the per-field
         conversions (a fifth of their cost)."""
         target = object.__new__(cls)
         target._settle(stamp, support, list(values))

@@ -3,9 +3,7 @@
 Why raw: see ``lipm_common.cdr``; together the two conversions cost the node more than the
 whole-body IK. Layouts (lipm_msgs/WalkTarget, sensor_msgs/JointState) after the std_msgs/Header:
 
-- WalkTarget: uint32 step_index, uint8 support, then 31 float64 in a row: phase, com,
-  com_velocity, com_acceleration, zmp (3 each), left_foot and right_foot (position 3,
-  orientation x y z w), base_orientation (4); next_footstep (not read) follows.
+- WalkTarget: ``lipm_common.cdr.WALK_TARGET_*`` (next_footstep is not read).
 - JointState: sequence<string> name, then sequence<float64> position, velocity, effort.
 """
 
@@ -18,10 +16,7 @@ import numpy as np
 
 from lipm_common import cdr
 
-from .stabilizer import TARGET_VALUES, Target
-
-_STEP_SUPPORT = struct.Struct("<IB")
-_VALUES = struct.Struct(f"<{1 + TARGET_VALUES}d")  # float64 from phase to base_orientation
+from .stabilizer import Target
 
 
 def walk_target(data: bytes) -> tuple[Target, tuple[int, int], str]:
@@ -32,11 +27,14 @@ def walk_target(data: bytes) -> tuple[Target, tuple[int, int], str]:
     try:
         (sec, nanosec), frame_id, end = cdr.read_header(data)
         offset = cdr.align(end, 4)
-        _, support = _STEP_SUPPORT.unpack_from(data, offset)
-        values = _VALUES.unpack_from(data, cdr.align(offset + _STEP_SUPPORT.size, 8))
+        _, support = cdr.WALK_TARGET_INDEX.unpack_from(data, offset)
+        values = cdr.WALK_TARGET_VALUES.unpack_from(
+            data, cdr.align(offset + cdr.WALK_TARGET_INDEX.size, 8)
+        )
     except struct.error:
         raise ValueError(f"a WalkTarget of {len(data)} bytes is truncated") from None
-    return Target.of_values(sec + nanosec * 1e-9, support, values[1:]), (sec, nanosec), frame_id
+    target = Target.of_values(sec + nanosec * 1e-9, support, values[1:])  # after the phase
+    return target, (sec, nanosec), frame_id
 
 
 class JointStateWriter:

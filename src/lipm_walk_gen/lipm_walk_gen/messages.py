@@ -10,7 +10,6 @@ as much as the whole publication of the bytes (see ``lipm_common.cdr``).
 
 from __future__ import annotations
 
-import struct
 from collections.abc import Sequence
 
 from builtin_interfaces.msg import Time as TimeMsg
@@ -22,21 +21,16 @@ from std_msgs.msg import Header
 from lipm_common import cdr
 from lipm_walk_gen.pattern import FootPose, Footstep, PatternSample
 
-# WalkTarget after its header: uint32 step_index, uint8 support | float64 phase, com,
-# com_velocity, com_acceleration, zmp, left_foot, right_foot, base_orientation |
-# next_footstep: uint32 index, uint8 side | float64 pose (7) | builtin_interfaces/Time
-_INDEX_BYTE = struct.Struct("<IB")
-_TARGET_VALUES = struct.Struct("<31d")
-_FOOTSTEP_VALUES = struct.Struct("<7diI")
 
-
-def time_msg(nanoseconds: int) -> TimeMsg:
-    return TimeMsg(sec=nanoseconds // 1_000_000_000, nanosec=nanoseconds % 1_000_000_000)
+def stamp_parts(origin_ns: int, t: float) -> tuple[int, int]:
+    """(sec, nanosec) of the stamp of pattern time ``t``."""
+    return divmod(origin_ns + round(t * 1e9), 1_000_000_000)
 
 
 def pattern_stamp(origin_ns: int, t: float) -> TimeMsg:
     """The stamp of pattern time ``t``."""
-    return time_msg(origin_ns + round(t * 1e9))
+    sec, nanosec = stamp_parts(origin_ns, t)
+    return TimeMsg(sec=sec, nanosec=nanosec)
 
 
 def _set_xyz(msg: Point | Vector3, v: Sequence[float]) -> None:
@@ -89,14 +83,17 @@ def _pose_values(foot: FootPose) -> list[float]:
     return [*foot.position.tolist(), *foot.quaternion.tolist()]
 
 
-def walk_target_cdr(header: Header, s: PatternSample, origin_ns: int) -> bytes:
-    """``walk_target_msg`` as plain little-endian CDR, the bytes rclpy would publish."""
+def walk_target_cdr(
+    stamp: tuple[int, int], frame_id: str, s: PatternSample, origin_ns: int
+) -> bytes:
+    """``walk_target_msg`` of a header (``stamp`` as (sec, nanosec), ``frame_id``) as plain
+    little-endian CDR, the bytes rclpy would publish: no message objects on the 200 Hz path."""
     out = bytearray(cdr.ENCAPSULATION)
-    out += cdr.header((header.stamp.sec, header.stamp.nanosec), header.frame_id)
+    out += cdr.header(stamp, frame_id)
     cdr.pad(out, 4)
-    out += _INDEX_BYTE.pack(s.step_index, s.support)
+    out += cdr.WALK_TARGET_INDEX.pack(s.step_index, s.support)
     cdr.pad(out, 8)
-    out += _TARGET_VALUES.pack(
+    out += cdr.WALK_TARGET_VALUES.pack(
         s.phase,
         *s.com.tolist(),
         *s.com_velocity.tolist(),
@@ -107,8 +104,9 @@ def walk_target_cdr(header: Header, s: PatternSample, origin_ns: int) -> bytes:
         *s.base_orientation.tolist(),
     )
     step = s.next_footstep
-    out += _INDEX_BYTE.pack(step.index, step.side)
+    out += cdr.WALK_TARGET_INDEX.pack(step.index, step.side)
     cdr.pad(out, 8)
-    touchdown = pattern_stamp(origin_ns, step.touchdown)
-    out += _FOOTSTEP_VALUES.pack(*_pose_values(step.pose), touchdown.sec, touchdown.nanosec)
+    out += cdr.WALK_TARGET_FOOTSTEP.pack(
+        *_pose_values(step.pose), *stamp_parts(origin_ns, step.touchdown)
+    )
     return bytes(out)

@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 import time
 
+from builtin_interfaces.msg import Time as TimeMsg
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PointStamped, Twist
 from lipm_msgs.msg import Footstep as FootstepMsg
@@ -30,7 +31,7 @@ from lipm_common.ros_params import ParameterBinding
 from lipm_common.tick_stats import TickStats
 from lipm_walk_gen.generator import WalkGenerator
 from lipm_walk_gen.markers import footstep_markers, support_markers
-from lipm_walk_gen.messages import footstep_msg, pattern_stamp, point, walk_target_cdr
+from lipm_walk_gen.messages import footstep_msg, point, stamp_parts, walk_target_cdr
 from lipm_walk_gen.params import SPECS, WalkParams
 from lipm_walk_gen.pattern import PatternSample
 from lipm_walk_gen.pattern import StepCommand as CoreCommand
@@ -142,27 +143,36 @@ class WalkGeneratorNode(Node):
         self._k = k
         t = k / rate
         sample = self._gen.sample(t)
-        stamp = pattern_stamp(self._start.nanoseconds, k / rate)
-        header = Header(stamp=stamp, frame_id=self._binding.params.frame_id)
-        self._pub_target.publish(walk_target_cdr(header, sample, self._start.nanoseconds))
-        # The plotting and viewing topics cost only when someone listens.
-        if self._pub_com.get_subscription_count():
-            self._pub_com.publish(PointStamped(header=header, point=point(sample.com)))
-        if self._pub_zmp.get_subscription_count():
-            self._pub_zmp.publish(PointStamped(header=header, point=point(sample.zmp)))
-        self._publish_footsteps(header, sample)
-        if k % self._marker_every == 0 and self._pub_markers.get_subscription_count():
-            markers = support_markers(header, sample, self._binding.params)
-            self._pub_markers.publish(MarkerArray(markers=markers))
+        origin = self._start.nanoseconds
+        stamp, frame_id = stamp_parts(origin, t), self._binding.params.frame_id
+        self._pub_target.publish(walk_target_cdr(stamp, frame_id, sample, origin))
+        # The plotting and viewing topics (and their Header) cost only when someone listens.
+        com = self._pub_com.get_subscription_count() > 0
+        zmp = self._pub_zmp.get_subscription_count() > 0
+        plan = self._plan_changed(sample)
+        markers = k % self._marker_every == 0 and self._pub_markers.get_subscription_count() > 0
+        if com or zmp or plan or markers:
+            header = Header(stamp=TimeMsg(sec=stamp[0], nanosec=stamp[1]), frame_id=frame_id)
+            if com:
+                self._pub_com.publish(PointStamped(header=header, point=point(sample.com)))
+            if zmp:
+                self._pub_zmp.publish(PointStamped(header=header, point=point(sample.zmp)))
+            if plan:
+                self._publish_footsteps(header, sample)
+            if markers:
+                support = support_markers(header, sample, self._binding.params)
+                self._pub_markers.publish(MarkerArray(markers=support))
         self._stats.tick(now.nanoseconds * 1e-9, time.perf_counter() - began)
 
-    def _publish_footsteps(self, header: Header, sample: PatternSample) -> None:
-        """Footsteps and markers when the plan changes (a landing or a new foothold)."""
+    def _plan_changed(self, sample: PatternSample) -> bool:
+        """Whether the plan changed since the last call (a landing or a new foothold)."""
         nxt = sample.next_footstep
         key = (sample.step_index, nxt.index, tuple(nxt.pose.position))
-        if key == self._footsteps_key:
-            return
-        self._footsteps_key = key
+        changed, self._footsteps_key = key != self._footsteps_key, key
+        return changed
+
+    def _publish_footsteps(self, header: Header, sample: PatternSample) -> None:
+        """Footsteps and markers of the plan (when it changed)."""
         placed, planned = self._gen.footsteps()
         origin = self._start.nanoseconds
         # Landed footholds never change: convert each once, and publish a short history.
