@@ -134,9 +134,9 @@ def record(args: argparse.Namespace) -> int:
 
 def _walk_samples(seconds: float, rate: float):
     """Samples of a continuous walk from the core: a new command every step, never stopping."""
+    from lipm_common.step_command import StepCommand
     from lipm_walk_gen.generator import WalkGenerator
     from lipm_walk_gen.params import WalkParams
-    from lipm_walk_gen.pattern import StepCommand
 
     params = WalkParams.defaults().replace(rate=rate)
     gen = WalkGenerator(params)
@@ -158,8 +158,10 @@ def publish_targets(args: argparse.Namespace) -> int:
     import rclpy
     from lipm_msgs.msg import WalkTarget
     from rclpy.qos import QoSProfile
+    from rclpy.serialization import serialize_message
+    from std_msgs.msg import Header
 
-    from lipm_walk_gen.messages import stamp_parts, walk_target_cdr
+    from lipm_walk_gen.messages import fill_walk_target, pattern_stamp
 
     samples = _walk_samples(args.seconds, args.rate)
     rclpy.init()
@@ -173,7 +175,10 @@ def publish_targets(args: argparse.Namespace) -> int:
         return 1
     time.sleep(0.5)  # let discovery settle on both sides
     origin = time.time_ns()
-    messages = [walk_target_cdr(stamp_parts(origin, s.t), "odom", s, origin) for s in samples]
+    # serialised beforehand (the bytes rclpy would publish), so that publishing costs the same
+    messages = [serialize_message(fill_walk_target(
+        WalkTarget(), Header(stamp=pattern_stamp(origin, s.t), frame_id="odom"), s, origin))
+        for s in samples]
     stamps = [origin + round(s.t * 1e9) for s in samples]
     sent: list[int] = []
     sent_real: list[int] = []

@@ -34,9 +34,10 @@ sys.path.insert(0, str(REPO / "bench"))
 
 from _bench_common import emit_summary, machine_note  # noqa: E402
 
+from lipm_common.sides import Support  # noqa: E402
+from lipm_common.step_command import StepCommand  # noqa: E402
 from lipm_walk_gen.generator import WalkGenerator  # noqa: E402
 from lipm_walk_gen.params import WalkParams  # noqa: E402
-from lipm_walk_gen.pattern import SUPPORT_DOUBLE, StepCommand  # noqa: E402
 
 RUNS = int(os.environ.get("BENCH_RUNS", "3"))
 SERIES = (
@@ -58,7 +59,7 @@ def _walk(ticks: int, clock) -> dict[str, list[float]]:
     commands: list[float] = []
     last_index = -1
     landed = 0
-    support = SUPPORT_DOUBLE
+    support = Support.DOUBLE
     for k in range(ticks):
         t = k / params.rate
         step = int(t / params.step_period)
@@ -77,7 +78,7 @@ def _walk(ticks: int, clock) -> dict[str, list[float]]:
         sample = gen.sample(t)
         cost = clock() - start
         (landing if sample.step_index != landed else plain).append(cost)
-        if support == SUPPORT_DOUBLE != sample.support:
+        if support == Support.DOUBLE != sample.support:
             liftoff.append(cost)
         landed, support = sample.step_index, sample.support
     return {

@@ -11,14 +11,15 @@ from pathlib import Path
 import numpy as np
 
 REPO = Path(__file__).resolve().parents[1]
-sys.path[:0] = [str(REPO / "src" / "lipm_walk_gen"), str(REPO / "src" / "lipm_common")]
+sys.path[:0] = [str(REPO / "src" / p) for p in ("lipm_walk_gen", "lipm_common", "lipm_analysis")]
 
+from lipm_analysis.plotting import plot_time_series, plot_top_view  # noqa: E402
+from lipm_analysis.recording import WalkRecording  # noqa: E402
+from lipm_common.sides import Side  # noqa: E402
 from lipm_walk_gen import scenarios  # noqa: E402
 from lipm_walk_gen.generator import WalkGenerator  # noqa: E402
 from lipm_walk_gen.params import WalkParams  # noqa: E402
-from lipm_walk_gen.pattern import LEFT, RIGHT  # noqa: E402
-from lipm_walk_gen.plotting import plot_time_series, plot_top_view  # noqa: E402
-from lipm_walk_gen.recording import WalkRecording, heading  # noqa: E402
+from lipm_walk_gen.rotation import heading  # noqa: E402
 
 
 def main() -> None:
@@ -30,8 +31,8 @@ def main() -> None:
     )
     rec = WalkRecording.from_samples(samples)
     initial = [
-        (*start.left_foot.position[:2], heading(start.left_foot.quaternion), LEFT),
-        (*start.right_foot.position[:2], heading(start.right_foot.quaternion), RIGHT),
+        (*start.left_foot.position[:2], heading(start.left_foot.quaternion), Side.LEFT),
+        (*start.right_foot.position[:2], heading(start.right_foot.quaternion), Side.RIGHT),
     ]
     steps = [
         (*s.pose.position[:2], heading(s.pose.quaternion), s.side) for s in gen.footsteps()[0]

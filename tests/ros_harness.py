@@ -15,6 +15,11 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
+
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.qos import QoSProfile
 
 REPO = Path(__file__).resolve().parents[1]
 INSTALL = REPO / "install"
@@ -87,3 +92,59 @@ class NodeProcesses:
             if proc.wait(5.0) is None:
                 proc.signal(signal.SIGKILL)
                 proc.wait(5.0)
+
+
+@dataclass
+class Received:
+    """Messages of one subscription, with the monotonic time each one arrived."""
+
+    messages: list[Any] = field(default_factory=list)
+    arrivals: list[float] = field(default_factory=list)
+
+    def __len__(self) -> int:
+        return len(self.messages)
+
+    def clear(self) -> None:
+        self.messages.clear()
+        self.arrivals.clear()
+
+
+class RosProbe:
+    """The test's own node: publish, subscribe, and wait on the ROS graph."""
+
+    def __init__(self, node: Node, executor: SingleThreadedExecutor) -> None:
+        self.node = node
+        self.executor = executor
+
+    def spin_for(self, seconds: float) -> None:
+        deadline = time.monotonic() + seconds
+        while (left := deadline - time.monotonic()) > 0:
+            self.executor.spin_once(timeout_sec=min(left, 0.05))
+
+    def poll(self) -> None:
+        self.executor.spin_once(timeout_sec=0.02)
+
+    def wait_for(self, predicate: Any, timeout: float = 10.0) -> bool:
+        return wait_until(predicate, timeout, self.poll)
+
+    def wait_for_node(self, name: str, timeout: float = 15.0) -> bool:
+        return self.wait_for(lambda: name in self.node.get_node_names(), timeout)
+
+    def wait_for_subscriber(self, publisher: Any, timeout: float = 15.0) -> bool:
+        return self.wait_for(lambda: publisher.get_subscription_count() > 0, timeout)
+
+    def wait_for_publisher(self, topic: str, timeout: float = 15.0) -> bool:
+        return self.wait_for(lambda: self.node.count_publishers(topic) > 0, timeout)
+
+    def subscribe(self, msg_type: Any, topic: str, depth: int = 1000) -> Received:
+        received = Received()
+
+        def on_message(msg: Any) -> None:
+            received.messages.append(msg)
+            received.arrivals.append(time.monotonic())
+
+        self.node.create_subscription(msg_type, topic, on_message, QoSProfile(depth=depth))
+        return received
+
+    def publisher(self, msg_type: Any, topic: str, depth: int = 10) -> Any:
+        return self.node.create_publisher(msg_type, topic, QoSProfile(depth=depth))

@@ -3,7 +3,11 @@
 import runpy
 from pathlib import Path
 
+import pytest
+
 from lipm_common.param_table import row
+
+pytestmark = pytest.mark.unit
 
 REPO = Path(__file__).resolve().parents[1]
 

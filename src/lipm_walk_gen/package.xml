@@ -3,27 +3,24 @@
 <package format="3">
   <name>lipm_walk_gen</name>
   <version>0.1.0</version>
-  <description>Realtime 3D-LIPM walking pattern generator (Kajita et al.): footholds, CoM, ZMP and swing feet at 200 Hz.</description>
+  <description>Realtime 3D-LIPM walking pattern generator (Kajita et al.): footholds, CoM, ZMP and swing feet at 200 Hz, and the walk_generator node.</description>
   <maintainer email="lipm-walk@example.com">lipm walk team</maintainer>
   <license>Apache-2.0</license>
 
-  <exec_depend>rclpy</exec_depend>
   <exec_depend>lipm_common</exec_depend>
   <exec_depend>lipm_msgs</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <!-- the walk_generator node -->
+  <exec_depend>rclpy</exec_depend>
+  <exec_depend>builtin_interfaces</exec_depend>
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>visualization_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
-  <exec_depend>sensor_msgs</exec_depend>
-  <exec_depend>ament_index_python</exec_depend>
-  <!-- walk_demo starts the graph; plot_walk replays joint_states on the stabilizer's model -->
-  <exec_depend>lipm_teleop</exec_depend>
-  <exec_depend>lipm_stabilizer</exec_depend>
-  <exec_depend>python3-numpy</exec_depend>
-  <exec_depend>python3-yaml</exec_depend>
-  <exec_depend>python3-matplotlib</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
+  <test_depend>python3-hypothesis</test_depend>
+  <test_depend>python3-scipy</test_depend>
 
   <export>
     <build_type>ament_python</build_type>

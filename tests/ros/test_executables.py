@@ -11,6 +11,8 @@ import pytest
 
 from ros_harness import executable
 
+pytestmark = pytest.mark.ros
+
 # (package, executable, node name, an invalid parameter, the word its refusal must name)
 EXECUTABLES = [
     ("lipm_walk_gen", "walk_generator", "walk_generator", "single_support_time:=-1.0"),

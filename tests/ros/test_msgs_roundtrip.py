@@ -15,6 +15,8 @@ from geometry_msgs.msg import Point, Pose, Quaternion, Vector3
 from lipm_msgs.msg import Footstep, Footsteps, StepCommand, WalkTarget
 from std_msgs.msg import Header
 
+pytestmark = pytest.mark.ros
+
 ECHO = Path(__file__).with_name("echo_peer.py")
 
 

@@ -11,15 +11,18 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
+from lipm_common.sides import SIDES, Side
 from lipm_sim.closed_loop import build_loop
-from lipm_sim.evaluation import _polygon_margin
 from lipm_sim.experiments import simulate, straight_walk
 from lipm_sim.params import SPECS, SimParams
 from lipm_sim.robot import make_simulation
 from lipm_sim.servo import JointCommand, JointServo
 from lipm_stabilizer.params import StabilizerParams
-from lipm_stabilizer.stabilizer import Stabilizer, Target
+from lipm_stabilizer.stabilizer import Stabilizer
+from lipm_stabilizer.walk_target import Target
 from lipm_walk_gen.params import WalkParams
+
+pytestmark = pytest.mark.sim
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -45,7 +48,7 @@ def test_model_matches_the_stabilizers_pinocchio_model() -> None:
     m, d = robot.full, robot.full.createData()
     pin.framesForwardKinematics(m, d, q)
     assert np.allclose(sim.data.subtree_com[sm.root_body], pin.centerOfMass(m, d, q), atol=1e-9)
-    for side, fid in (("left", robot.left_frame_full), ("right", robot.right_frame_full)):
+    for side, fid in ((Side.LEFT, robot.left_frame_full), (Side.RIGHT, robot.right_frame_full)):
         sole = sim.data.xpos[sm.feet[side].sole]
         assert np.allclose(sole, d.oMf[fid].translation, atol=1e-9)
     imu = pin.Quaternion(d.oMf[robot.frame_id("imu_link")].rotation).coeffs()
@@ -60,10 +63,11 @@ def test_standing_sensors_read_out_in_the_stabilizers_conventions() -> None:
     )
     loop.run([], 1.0)
     sim, stab = loop.sim, loop.stab
-    total = sum(sim.foot_wrench(s).force[2] for s in ("left", "right"))
-    assert total == pytest.approx(sim.sm.mass * 9.81, rel=0.01)  # ground reaction, sole frames
+    gravity = -float(sim.sm.model.opt.gravity[2])
+    total = sum(sim.foot_wrench(s).force[2] for s in SIDES)
+    assert total == pytest.approx(sim.sm.mass * gravity, rel=0.01)  # ground reaction, sole frames
     truth = sim.truth()
-    for side in ("left", "right"):
+    for side in SIDES:
         sole_rot = truth.feet[side].sole_rotation
         assert np.allclose(sole_rot @ sim.foot_wrench(side).force, truth.feet[side].force,
                            atol=2.0)
@@ -72,7 +76,7 @@ def test_standing_sensors_read_out_in_the_stabilizers_conventions() -> None:
     assert measured is not None
     assert np.linalg.norm((measured - truth.zmp)[:2]) < 0.003
     imu = sim.imu()
-    assert imu.linear_acceleration @ imu.linear_acceleration == pytest.approx(9.81**2, rel=0.01)
+    assert imu.linear_acceleration @ imu.linear_acceleration == pytest.approx(gravity**2, rel=0.01)
     assert np.linalg.norm(imu.angular_velocity) < 0.01
 
 
@@ -112,12 +116,6 @@ def test_servo_blends_from_the_held_posture_when_commands_start() -> None:
     assert np.allclose(servo.targets(2.0)[0], 0.0)
     assert np.allclose(servo.targets(2.5)[0], 0.5)
     assert np.allclose(servo.targets(3.0)[0], 1.0)
-
-
-def test_polygon_margin() -> None:
-    square = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5]])
-    assert _polygon_margin(np.array([0.5, 0.4]), square) == pytest.approx(0.4)
-    assert _polygon_margin(np.array([1.2, 0.5]), square) == pytest.approx(-0.2)
 
 
 def test_params_file_matches_specs_and_bad_values_are_refused() -> None:

@@ -1,9 +1,10 @@
-"""Synthetic walking targets for the stabilizer tests and benchmark.
+"""Walking targets for the stabilizer tests and benchmark: synthetic ones, and the paper's walk.
 
-LIPM-consistent by construction (ZMP = c - c_ddot / omega^2 exactly): the CoM follows the
-midpoint of the feet smoothly and sways sideways toward the support foot; swing soles travel on
-smooth arcs; steps of 0.8 s (0.7 s single + 0.1 s double support). Stands in for the walk
-generator core until that lands.
+The synthetic walk is independent of the walk generator, so that the stabilizer's tests do not
+test it through the generator's choices: LIPM-consistent by construction (ZMP = c - c_ddot /
+omega^2 exactly), the CoM follows the midpoint of the feet smoothly and sways sideways toward
+the support foot; swing soles travel on smooth arcs; steps of 0.8 s (0.7 s single + 0.1 s
+double support). It can also ask for what the generator never gives (an unreachable stride).
 """
 
 from __future__ import annotations
@@ -14,9 +15,10 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.interpolate import CubicSpline
 
-from lipm_stabilizer.stabilizer import Target
+from lipm_stabilizer.walk_target import Target
+from lipm_walk_gen.params import WalkParams
 
-GRAVITY = 9.81
+GRAVITY = WalkParams.defaults().gravity
 DT = 0.005
 
 
@@ -156,17 +158,10 @@ class SyntheticWalk:
         zmp[2] = 0.0
         left, right, _ = self._feet(t)
         base_yaw = 0.5 * (left[3] + right[3])
-        return Target(
-            stamp=t,
-            support=self.support(t),
-            com=c,
-            com_velocity=cv,
-            com_acceleration=ca,
-            zmp=zmp,
-            left_foot=(left[:3], _yaw_quat(left[3])),
-            right_foot=(right[:3], _yaw_quat(right[3])),
-            base_orientation=_yaw_quat(base_yaw),
-        )
+        return Target.of_values(t, self.support(t), [
+            *c, *cv, *ca, *zmp, *left[:3], *_yaw_quat(left[3]), *right[:3],
+            *_yaw_quat(right[3]), *_yaw_quat(base_yaw),
+        ])
 
     def targets(self) -> list[Target]:
         return [self.target(k * DT) for k in range(round(self.duration / DT) + 1)]
@@ -175,7 +170,6 @@ class SyntheticWalk:
 def paper_experiment_targets() -> list[Target]:
     """The paper's experiment (section 4.3, 19 steps) from the walk generator core."""
     from lipm_walk_gen.generator import WalkGenerator
-    from lipm_walk_gen.params import WalkParams
     from lipm_walk_gen.scenarios import (
         PAPER_STEPS,
         STOP_STEPS,

@@ -18,10 +18,14 @@ from stabilizer_walks import (
     paper_like_steps,
 )
 
-from lipm_stabilizer.feedforward import SUPPORT_LEFT, SUPPORT_RIGHT, FeedForward, left_share
+from lipm_common.sides import Side, Support
+from lipm_stabilizer.feedforward import FeedForward, left_share
 from lipm_stabilizer.params import SPECS, StabilizerParams
-from lipm_stabilizer.stabilizer import Output, Stabilizer, Target
+from lipm_stabilizer.stabilizer import Output, Stabilizer
 from lipm_stabilizer.stepping import StepAdjustment, capture_point_error
+from lipm_stabilizer.walk_target import Target
+
+pytestmark = pytest.mark.unit
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -217,16 +221,6 @@ def test_compiled_kernels_refuse_models_and_settings_they_cannot_use() -> None:
                             np.ones(full.nv - 6))
 
 
-def test_bad_targets_are_refused() -> None:
-    t = SyntheticWalk([]).target(0.0)
-    with pytest.raises(ValueError, match="finite"):
-        replace(t, com=np.array([np.nan, 0.0, 0.85]))
-    with pytest.raises(ValueError, match="support"):
-        replace(t, support=5)
-    with pytest.raises(ValueError, match="unit quaternion"):
-        replace(t, base_orientation=np.zeros(4))
-
-
 # ---- feed-forward torques -------------------------------------------------------------------
 def test_static_double_support_balances_gravity() -> None:
     stab = make()
@@ -307,14 +301,15 @@ def stand_with_zmp_disturbance(stab: Stabilizer, disturbance: np.ndarray, second
         p[2] = 0.0
         errors.append((p - t.zmp)[:2])
         pin.framesForwardKinematics(m, data, q)
-        soles = {"left": data.oMf[r.left_frame_full], "right": data.oMf[r.right_frame_full]}
-        share = left_share(p, soles["left"].translation, soles["right"].translation)
-        offset = p - (share * soles["left"].translation + (1 - share) * soles["right"].translation)
-        for side, s in (("left", share), ("right", 1 - share)):
+        soles = {Side.LEFT: data.oMf[r.left_frame_full], Side.RIGHT: data.oMf[r.right_frame_full]}
+        left, right = soles[Side.LEFT].translation, soles[Side.RIGHT].translation
+        share = left_share(p, left, right)
+        offset = p - (share * left + (1 - share) * right)
+        for side, s in ((Side.LEFT, share), (Side.RIGHT, 1 - share)):
             f = np.array([0.0, 0.0, s * r.mass * GRAVITY])
             rot = soles[side].rotation
             assert stab.set_wrench(
-                side, t.stamp, f"{side}_sole_link", rot.T @ f, rot.T @ np.cross(offset, f)
+                side, t.stamp, f"{side.label}_sole_link", rot.T @ f, rot.T @ np.cross(offset, f)
             )
     return np.array(errors)
 
@@ -403,8 +398,8 @@ def test_no_sensors_is_pure_ik_and_stale_sensors_fade_out() -> None:
         if k < 100:
             stab.set_imu(t.stamp, _imu_quat(stab, lean), np.zeros(3))
             f = np.array([0.0, 0.0, 400.0])
-            stab.set_wrench("left", t.stamp, "left_sole_link", f, np.array([0.0, -20.0, 0.0]))
-            stab.set_wrench("right", t.stamp, "right_sole_link", f, np.array([0.0, -20.0, 0.0]))
+            stab.set_wrench(Side.LEFT, t.stamp, "left_sole_link", f, np.array([0.0, -20.0, 0.0]))
+            stab.set_wrench(Side.RIGHT, t.stamp, "right_sole_link", f, np.array([0.0, -20.0, 0.0]))
         d = stab.update(t).diagnostics
         offsets.append(np.concatenate([d["inclination_correction"], d["com_offset"]]))
     offsets = np.array(offsets)
@@ -416,11 +411,11 @@ def test_no_sensors_is_pure_ik_and_stale_sensors_fade_out() -> None:
 @pytest.mark.parametrize(
     ("call", "expected"),
     [
-        (lambda s: s.set_wrench("left", 0.0, "left_sole_link", [np.nan, 0, 0], [0, 0, 0]), False),
-        (lambda s: s.set_wrench("left", 0.0, "right_sole_link", [0, 0, 500], [0, 0, 0]), False),
-        (lambda s: s.set_wrench("left", 0.0, "no_such_frame", [0, 0, 500], [0, 0, 0]), False),
+        (lambda s: s.set_wrench(Side.LEFT, 0.0, "left_sole_link", [np.nan, 0, 0], [0] * 3), False),
+        (lambda s: s.set_wrench(Side.LEFT, 0.0, "right_sole_link", [0, 0, 500], [0, 0, 0]), False),
+        (lambda s: s.set_wrench(Side.LEFT, 0.0, "no_such_frame", [0, 0, 500], [0, 0, 0]), False),
         (lambda s: s.set_wrench("middle", 0.0, "left_sole_link", [0, 0, 500], [0, 0, 0]), False),
-        (lambda s: s.set_wrench("left", 0.0, "leg_left_6_link", [0, 0, 500], [0, 0, 0]), True),
+        (lambda s: s.set_wrench(Side.LEFT, 0.0, "leg_left_6_link", [0, 0, 500], [0, 0, 0]), True),
         (lambda s: s.set_imu(0.0, [0, 0, 0, 2.0], [0, 0, 0]), False),
         (lambda s: s.set_imu(0.0, [0, 0, 0, 1.0], [np.inf, 0, 0]), False),
         (lambda s: s.set_imu(0.0, [0, 0, 0, 1.0], [0, 0]), False),
@@ -442,8 +437,8 @@ def test_measured_zmp_from_foot_wrenches() -> None:
     first = stab.update(t)
     f = np.array([0.0, 0.0, 450.0])
     # CoP 2 cm ahead of the left sole origin, 1 cm behind the right one: torque = r x f
-    stab.set_wrench("left", DT, "left_sole_link", f, np.cross([0.02, 0.0, 0.0], f))
-    stab.set_wrench("right", DT, "right_sole_link", f, np.cross([-0.01, 0.0, 0.0], f))
+    stab.set_wrench(Side.LEFT, DT, "left_sole_link", f, np.cross([0.02, 0.0, 0.0], f))
+    stab.set_wrench(Side.RIGHT, DT, "right_sole_link", f, np.cross([-0.01, 0.0, 0.0], f))
     out = stab.update(replace(t, stamp=DT))
     r = stab.robot
     data = r.full.createData()
@@ -469,10 +464,10 @@ def _swing_left(law: StepAdjustment, tilt_x: float, seconds: float, yaw: float =
     """Right support (the left foot swings) with the body leaning by (tilt_x, tilt_y)."""
     path = []
     for _ in range(round(seconds / DT)):
-        offsets = law.update(SUPPORT_RIGHT, np.array([tilt_x, tilt_y]), np.zeros(2), 0.85, yaw,
-                             {"left": loaded, "right": True}, DT)
-        path.append(offsets["left"].copy())
-        assert not offsets["right"].any()  # the support foot never moves
+        offsets = law.update(Support.RIGHT, np.array([tilt_x, tilt_y]), np.zeros(2), 0.85, yaw,
+                             {Side.LEFT: loaded, Side.RIGHT: True}, DT)
+        path.append(offsets[Side.LEFT].copy())
+        assert not offsets[Side.RIGHT].any()  # the support foot never moves
     return path
 
 
@@ -509,8 +504,8 @@ def test_landing_offset_is_held_in_contact_and_blended_out_in_the_next_swing() -
     # touch-down (measured load) and the left foot's support phase: held exactly
     held = _swing_left(law, -0.1, 0.2, loaded=True)
     for _ in range(100):
-        law.update(SUPPORT_LEFT, np.zeros(2), np.zeros(2), 0.85, 0.0, {"left": True}, DT)
-    assert np.array_equal(held[-1], landed) and np.array_equal(law.offset["left"], landed)
+        law.update(Support.LEFT, np.zeros(2), np.zeros(2), 0.85, 0.0, {Side.LEFT: True}, DT)
+    assert np.array_equal(held[-1], landed) and np.array_equal(law.offset[Side.LEFT], landed)
     # the next swing, upright again: back to the planned foothold
     back = np.array(_swing_left(law, 0.0, 0.7))
     assert np.linalg.norm(back[-1]) < 1e-3 and np.abs(np.diff(back[:, 1])).max() < 0.01
@@ -529,8 +524,7 @@ def test_stabilizer_moves_the_swing_sole_out_and_the_walk_with_it() -> None:
     for k in range(round(2.4 / DT)):
         t = walk.target(k * DT)
         if t.support != 0:
-            swing = "left" if t.support == 2 else "right"
-            sign = 1.0 if swing == "left" else -1.0
+            sign = Support(t.support).swing.sign
             # lean toward the swinging foot's side
             tilt = pin.exp3(np.array([-0.05 * sign, 0.0, 0.0]))
         else:

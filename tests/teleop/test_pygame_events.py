@@ -24,6 +24,8 @@ from lipm_teleop.sdl_joy import (
     GameControllerJoy,
 )
 
+pytestmark = pytest.mark.unit
+
 LEFTX, LEFTY, RIGHTX = 0, 1, 2
 A, LEFTSHOULDER = 0, 9
 UP, RIGHT = -32768, 32767  # raw SDL stick values: up and left are negative

@@ -21,6 +21,8 @@ from lipm_teleop.mapping import (
 from lipm_teleop.params import TeleopParams, load_params
 from lipm_teleop.scenario import PAD_SIZES
 
+pytestmark = pytest.mark.unit
+
 PROFILES = ("game_controller", "xbox", "ps4", "f710")
 
 

@@ -13,6 +13,8 @@ from lipm_teleop.params import (
     profile_path,
 )
 
+pytestmark = pytest.mark.unit
+
 PROFILES = ("game_controller", "xbox", "ps4", "f710")
 
 

@@ -13,6 +13,8 @@ from lipm_teleop.scenario import (
     render,
 )
 
+pytestmark = pytest.mark.unit
+
 SCENARIOS = CONFIG_DIR / "scenarios"
 PROFILES = ("game_controller", "xbox", "ps4", "f710")
 

@@ -14,6 +14,8 @@ from lipm_teleop.sdl_joy import (
     GameControllerJoy,
 )
 
+pytestmark = pytest.mark.unit
+
 LEFTX, LEFTY, RIGHTX, TRIGGERLEFT = 0, 1, 2, 4
 
 

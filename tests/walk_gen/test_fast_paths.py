@@ -16,6 +16,8 @@ from lipm_walk_gen.params import WalkParams
 from lipm_walk_gen.start_stop import REST_DURATION_FACTORS, rest_motion
 from lipm_walk_gen.swing import DETOUR_MARGIN, SwingTrajectory
 
+pytestmark = pytest.mark.unit
+
 P = WalkParams.defaults()
 L, W = P.foot_length, P.foot_width
 TIMING = StepTiming(P.single_support_time, P.double_support_time, P.time_constant)

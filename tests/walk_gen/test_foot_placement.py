@@ -21,6 +21,8 @@ from lipm_walk_gen.foot_placement import (
 )
 from lipm_walk_gen.lipm import support_transition
 
+pytestmark = pytest.mark.unit
+
 FIG5 = StepTiming(0.4, 0.1, math.sqrt(0.877 / 9.81))
 
 

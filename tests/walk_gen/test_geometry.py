@@ -9,6 +9,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from lipm_common.sides import Side
+from lipm_common.step_command import StepCommand
 from lipm_walk_gen.footprint import (
     convex_margin,
     corners,
@@ -18,11 +20,12 @@ from lipm_walk_gen.footprint import (
     support_polygon,
 )
 from lipm_walk_gen.params import WalkParams
-from lipm_walk_gen.pattern import LEFT, RIGHT, StepCommand
 from lipm_walk_gen.plane import ConstraintPlane
 from lipm_walk_gen.rotation import multiply, yaw_quaternion
 from lipm_walk_gen.step_geometry import commanded_step, first_swing_side, keep_clear
 from lipm_walk_gen.swing import SwingTrajectory
+
+pytestmark = pytest.mark.unit
 
 P = WalkParams.defaults()
 L, W = P.foot_length, P.foot_width
@@ -71,22 +74,22 @@ def test_support_polygon_of_side_by_side_feet_is_their_bounding_box() -> None:
 
 
 def test_straight_step_is_stride_ahead_and_step_width_aside() -> None:
-    assert commanded_step(StepCommand(True, 0.2), LEFT, P) == pytest.approx((0.2, 0.17, 0.0))
-    assert commanded_step(StepCommand(True, 0.2), RIGHT, P) == pytest.approx((0.2, -0.17, 0.0))
+    assert commanded_step(StepCommand(True, 0.2), Side.LEFT, P) == pytest.approx((0.2, 0.17, 0.0))
+    assert commanded_step(StepCommand(True, 0.2), Side.RIGHT, P) == pytest.approx((0.2, -0.17, 0.0))
 
 
 def test_lateral_stride_is_taken_by_the_outward_foot() -> None:
     cmd = StepCommand(True, 0.0, 0.05)
-    assert commanded_step(cmd, LEFT, P)[1] == pytest.approx(0.17 + 0.1)
-    assert commanded_step(cmd, RIGHT, P)[1] == pytest.approx(-0.17)
-    assert first_swing_side(cmd) == LEFT
-    assert first_swing_side(StepCommand(True, 0.0, 0.0, -0.2)) == RIGHT
+    assert commanded_step(cmd, Side.LEFT, P)[1] == pytest.approx(0.17 + 0.1)
+    assert commanded_step(cmd, Side.RIGHT, P)[1] == pytest.approx(-0.17)
+    assert first_swing_side(cmd) == Side.LEFT
+    assert first_swing_side(StepCommand(True, 0.0, 0.0, -0.2)) == Side.RIGHT
 
 
 def test_stride_is_applied_along_the_mid_heading() -> None:
     """Without clearance widening (narrow feet), the step is R(turn / 2)(s_x, +-w cos(turn/2))."""
     narrow = P.replace(foot_width=0.05, min_foot_separation=0.0)
-    for side, sign in ((LEFT, 1.0), (RIGHT, -1.0)):
+    for side, sign in ((Side.LEFT, 1.0), (Side.RIGHT, -1.0)):
         dx, dy, dyaw = commanded_step(StepCommand(True, -0.25, 0.0, 0.3), side, narrow)
         c, s = math.cos(0.15), math.sin(0.15)
         along, across = c * dx + s * dy, -s * dx + c * dy
@@ -95,7 +98,7 @@ def test_stride_is_applied_along_the_mid_heading() -> None:
 
 def test_backward_turning_steps_never_curl_behind_the_support_foot() -> None:
     """The landing ankle stays on its own side, at least the clearance from the support."""
-    for side, sign in ((LEFT, 1.0), (RIGHT, -1.0)):
+    for side, sign in ((Side.LEFT, 1.0), (Side.RIGHT, -1.0)):
         for turn in (-0.34, 0.34):
             _, dy, dyaw = commanded_step(StepCommand(True, -0.25, 0.0, turn), side, P)
             assert sign * dy >= lateral_clearance(dyaw, L, W, P.min_foot_separation) - 1e-12
@@ -103,7 +106,7 @@ def test_backward_turning_steps_never_curl_behind_the_support_foot() -> None:
 
 def test_keep_clear_pushes_a_crossing_foothold_outward() -> None:
     support = (0.0, -0.085, 0.0)
-    moved = keep_clear(support, (0.1, -0.05, 0.0), LEFT, P)
+    moved = keep_clear(support, (0.1, -0.05, 0.0), Side.LEFT, P)
     assert moved[1] - support[1] == pytest.approx(W + P.min_foot_separation)
     assert moved[0] == pytest.approx(0.1)
 

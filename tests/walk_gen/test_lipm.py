@@ -8,6 +8,8 @@ from scipy.integrate import solve_ivp
 
 from lipm_walk_gen.lipm import AxisMotion, particular_solution, support_transition, time_constant
 
+pytestmark = pytest.mark.unit
+
 T_C = time_constant(0.85, 9.81)
 
 

@@ -9,6 +9,8 @@ import yaml
 
 from lipm_walk_gen.params import SPECS, WalkParams
 
+pytestmark = pytest.mark.unit
+
 CONTRACT = {
     "rate", "frame_id", "single_support_time", "double_support_time", "com_height",
     "step_width", "weight_position", "weight_velocity", "swing_height", "foot_length",

@@ -1,7 +1,8 @@
 """Whole walks through the generator: paper figures, experiment, extremes, start/stop, commands.
 
-Every run is checked at every sample with ``walk_checks.check_walk`` (LIPM residual, ZMP in
-the support polygon, continuity, swing-foot landing, separation, constraint plane).
+Every run is checked at every sample with ``lipm_analysis.walk_checks.violations`` (LIPM
+residual, ZMP in the support polygon, continuity, swing-foot landing, separation, constraint
+plane).
 """
 
 from __future__ import annotations
@@ -13,19 +14,18 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from walk_checks import check_walk
 
+from lipm_analysis.recording import WalkRecording
+from lipm_analysis.walk_checks import violations
+from lipm_common.sides import Support
+from lipm_common.step_command import StepCommand
 from lipm_walk_gen import scenarios
 from lipm_walk_gen.generator import HISTORY, WalkGenerator
 from lipm_walk_gen.params import WalkParams
-from lipm_walk_gen.pattern import (
-    LEFT,
-    SUPPORT_DOUBLE,
-    Footstep,
-    PatternSample,
-    StepCommand,
-)
-from lipm_walk_gen.recording import WalkRecording, heading
+from lipm_walk_gen.pattern import Footstep, PatternSample
+from lipm_walk_gen.rotation import heading
+
+pytestmark = pytest.mark.unit
 
 TALOS = WalkParams.defaults()
 FIG5 = TALOS.replace(single_support_time=0.4, double_support_time=0.1)
@@ -85,7 +85,7 @@ def paper_walk(params: WalkParams = TALOS) -> tuple[WalkGenerator, WalkRecording
 # --------------------------------------------------------------------- paper figures
 def test_fig5_footholds_converge_to_the_commanded_stride() -> None:
     gen, _, rec = fig5_walk()
-    check_walk(rec, FIG5)
+    assert violations(rec, FIG5) == []
     poses = xy_yaw(placed(gen))[:22]
     gaps = np.diff(poses[6:, :2], axis=0)
     assert np.all(np.abs(gaps[:, 0] - 0.2) < 1e-3)
@@ -105,17 +105,17 @@ def test_steady_phases_follow_the_paper_model() -> None:
     constant CoM velocity (eq. 18), hence ZMP = CoM ground projection."""
     _, _, rec = fig5_walk()
     steady = (rec.t > 3.0) & (rec.t < 10.0)
-    single = steady & (rec.support != SUPPORT_DOUBLE)
-    ankle = np.where((rec.support == LEFT)[:, None], rec.left, rec.right)
+    single = steady & (rec.support != Support.DOUBLE)
+    ankle = np.where((rec.support == Support.LEFT)[:, None], rec.left, rec.right)
     assert np.allclose(rec.zmp[single, :2], ankle[single, :2], atol=1e-12)
-    double = steady & (rec.support == SUPPORT_DOUBLE)
+    double = steady & (rec.support == Support.DOUBLE)
     assert np.allclose(rec.com_acceleration[double, :2], 0.0, atol=1e-9)
     assert np.allclose(rec.zmp[double, :2], rec.com[double, :2], atol=1e-12)
 
 
 def test_fig8_circle_closes_in_20_steps() -> None:
     gen, _, rec = walk(TALOS, [StepCommand(True, 0.1, 0.0, math.pi / 10)] * 44)
-    check_walk(rec, TALOS)
+    assert violations(rec, TALOS) == []
     poses = xy_yaw(placed(gen))
     yaws = np.unwrap(poses[:, 2])
     for k in range(10, 22):
@@ -126,7 +126,7 @@ def test_fig8_circle_closes_in_20_steps() -> None:
 def test_paper_experiment_walk() -> None:
     """Section 4.3: 19 steps of 0.8 s; forward for 3, turning right 4-11, then backward."""
     gen, rec = paper_walk()
-    check_walk(rec, TALOS)
+    assert violations(rec, TALOS) == []
     steps = placed(gen)
     assert len(steps) == 19 and gen.is_at_rest
     assert np.allclose(np.diff([s.touchdown for s in steps]), 0.8)
@@ -148,7 +148,7 @@ def test_paper_experiment_walk() -> None:
 def test_sustained_sideways_turning_stays_periodic(params: WalkParams, sign: float) -> None:
     cmd = StepCommand(True, 0.0, sign * params.max_stride_y, sign * params.max_turn)
     gen, _, rec = walk(params, [cmd] * 40)
-    check_walk(rec, params)
+    assert violations(rec, params) == []
     assert gen.is_at_rest
     states = touchdown_states(gen, rec)
     pair_change = np.max(np.abs(states[2:40] - states[:38]), axis=1)
@@ -161,7 +161,7 @@ def test_slope_keeps_the_flat_horizontal_motion() -> None:
     sloped = TALOS.replace(plane_slope_x=0.1)
     gen, rec = paper_walk(sloped)
     _, flat = paper_walk()
-    check_walk(rec, sloped)
+    assert violations(rec, sloped) == []
     assert np.abs(rec.com[:, :2] - flat.com[:, :2]).max() < 1e-9
     assert np.abs(rec.zmp[:, :2] - flat.zmp[:, :2]).max() < 1e-9
     assert np.allclose(rec.com[:, 2], 0.1 * rec.com[:, 0] + sloped.com_height, atol=1e-12)
@@ -175,7 +175,7 @@ def test_start_from_rest_is_smooth_and_first_samples_are_rest() -> None:
     _, samples, rec = fig5_walk()
     first = samples[0]
     assert np.allclose(first.com[:2], 0.0) and np.allclose(first.com_velocity, 0.0)
-    assert first.support == SUPPORT_DOUBLE
+    assert first.support == Support.DOUBLE
     assert np.allclose(first.left_foot.position, [0.0, 0.085, 0.0])
     assert np.allclose(first.right_foot.position, [0.0, -0.085, 0.0])
     assert rec.com_velocity[1, 1] != 0.0
@@ -190,7 +190,7 @@ def test_stop_from_full_speed(params: WalkParams, offset: float) -> None:
     stop_at = scenarios.fix_time(params, 8) + offset * params.step_period
     samples = scenarios.run(gen, [(stop_at, StepCommand(False))], stop_at + 8.0)
     rec = WalkRecording.from_samples(samples)
-    check_walk(rec, params)
+    assert violations(rec, params) == []
     assert gen.is_at_rest
     steps = placed(gen)
     after = [s for s in steps if s.touchdown > stop_at]
@@ -212,7 +212,7 @@ def test_walk_again_after_a_stop() -> None:
             rest_before_restart |= k == 1800 and gen.is_at_rest
             gen.set_command(schedule[k])
         samples.append(gen.sample(k / 200))
-    check_walk(WalkRecording.from_samples(samples), TALOS)
+    assert violations(WalkRecording.from_samples(samples), TALOS) == []
     assert rest_before_restart and gen.is_at_rest
     assert xy_yaw(placed(gen))[-1, 2] > 0.5
 
@@ -241,7 +241,7 @@ def test_non_finite_commands_are_rejected_and_counted() -> None:
     assert gen.command == StepCommand(True, 0.2)
     samples = [gen.sample(k / 200) for k in range(2000)]
     rec = WalkRecording.from_samples(samples)
-    check_walk(rec, TALOS)
+    assert violations(rec, TALOS) == []
 
 
 def test_commands_are_clamped_to_the_limits() -> None:
@@ -308,7 +308,7 @@ def test_random_command_sequences_keep_every_invariant(
     steps: list[StepCommand], params: WalkParams
 ) -> None:
     gen, _, rec = walk(params, steps)
-    check_walk(rec, params)
+    assert violations(rec, params) == []
     assert gen.is_at_rest
 
 
@@ -329,5 +329,5 @@ def test_restart_with_new_timing_keeps_the_stance() -> None:
     assert new.is_at_rest and after.step_index == before.step_index
     new.set_command(StepCommand(True, 0.2))
     rec = WalkRecording.from_samples([new.sample(t + k / 200) for k in range(1200)])
-    check_walk(rec, FIG5)
+    assert violations(rec, FIG5) == []
     assert placed(new)[-1].touchdown - placed(new)[-2].touchdown == pytest.approx(0.5)

@@ -1,4 +1,4 @@
-"""Plain CDR, read and written directly, for the fixed-layout messages of the 200 Hz path.
+"""Plain CDR, read and written directly, for messages on a latency budget.
 
 ROS 2 middlewares (rmw_fastrtps, rmw_cyclonedds) put a message on the wire as XCDR1 ("plain
 CDR"): a 4-byte encapsulation header (0x00 0x01 = little-endian), then every field in
@@ -7,32 +7,24 @@ a string is a uint32 length (with its terminating NUL), its bytes and the NUL; a
 uint32 count and its elements. Padding bytes are unspecified (readers skip them).
 
 rclpy's conversion between such bytes and Python message objects builds and type-checks every
-nested message field by field: taking a WalkTarget costs about 70 us in a tight loop and
-250 us at 200 Hz on these machines, publishing a 32-joint JointState about 170 us. The stabilizer
-takes and publishes raw bytes instead (``rclpy`` subscriptions with ``raw=True``, ``publish``
-of ``bytes``), with the helpers here. Anything they do not recognise (big-endian, XCDR2) is
-left to rclpy: ``is_plain_little_endian`` tells which.
+nested message field by field, which costs more than a whole-body IK solve; a node on a latency
+budget takes and publishes raw bytes instead (``rclpy`` subscriptions with ``raw=True``,
+``publish`` of ``bytes``) with these helpers. They know no message: the layouts are the
+caller's (``fixed_fields`` turns one into struct formats). Anything they do not recognise
+(big-endian, XCDR2) is left to rclpy: ``is_plain_little_endian`` tells which.
 """
 
 from __future__ import annotations
 
 import struct
 from collections.abc import Sequence
+from dataclasses import dataclass
 
 ENCAPSULATION = b"\x00\x01\x00\x00"  # CDR_LE, no options
 _ORIGIN = len(ENCAPSULATION)  # alignment is counted from here
 _U32 = struct.Struct("<I")
 _STAMP = struct.Struct("<iI")  # builtin_interfaces/Time: int32 sec, uint32 nanosec
 
-
-# lipm_msgs/WalkTarget after its std_msgs/Header, written by the walk generator and read by the
-# stabilizer: uint32 step_index, uint8 support | float64 phase, com, com_velocity,
-# com_acceleration, zmp, left_foot, right_foot (position, orientation x y z w), base_orientation
-# | next_footstep: uint32 index, uint8 side | float64 pose (7), builtin_interfaces/Time touchdown.
-# Each group starts at its own alignment (4, 8, 4, 8).
-WALK_TARGET_INDEX = struct.Struct("<IB")  # also next_footstep's index and side
-WALK_TARGET_VALUES = struct.Struct("<31d")
-WALK_TARGET_FOOTSTEP = struct.Struct("<7diI")
 
 
 def is_plain_little_endian(data: bytes) -> bool:
@@ -95,3 +87,40 @@ def start_float64_sequence(out: bytearray, count: int) -> None:
     pad(out, 4)
     out += _U32.pack(count)
     pad(out, 8)
+
+
+@dataclass(frozen=True)
+class Run:
+    """Consecutive fixed-size fields with no padding between them: read at an offset aligned to
+    ``alignment`` (from the encapsulation header's end) with ``layout``."""
+
+    alignment: int
+    layout: struct.Struct
+
+
+def fixed_fields(codes: Sequence[str]) -> tuple[Run, ...]:
+    """The runs of consecutive fixed-size fields given by struct codes ("I", "B", "3d", ...).
+
+    Each field is aligned to the size of its element; a field joins the run before it when
+    that run's alignment and length already leave it aligned, else it starts a new run.
+    """
+    runs: list[tuple[int, str, int]] = []  # alignment, format, length
+    for code in codes:
+        size = struct.calcsize(code[-1])
+        length = struct.calcsize(code)
+        if runs and runs[-1][0] >= size and runs[-1][2] % size == 0:
+            alignment, fmt, run_length = runs[-1]
+            runs[-1] = (alignment, fmt + code, run_length + length)
+        else:
+            runs.append((size, code, length))
+    return tuple(Run(alignment, struct.Struct("<" + fmt)) for alignment, fmt, _ in runs)
+
+
+def read_fixed(data: bytes, offset: int, runs: Sequence[Run]) -> list[float | int]:
+    """The values of ``runs`` read from ``offset`` on (``struct.error`` if the bytes end)."""
+    values: list[float | int] = []
+    for run in runs:
+        offset = align(offset, run.alignment)
+        values += run.layout.unpack_from(data, offset)
+        offset += run.layout.size
+    return values

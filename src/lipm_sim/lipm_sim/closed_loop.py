@@ -16,15 +16,18 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from lipm_common.sides import SIDES, Side
+from lipm_common.step_command import StepCommand
 from lipm_stabilizer.params import StabilizerParams
-from lipm_stabilizer.stabilizer import Stabilizer, Target
+from lipm_stabilizer.stabilizer import Stabilizer
+from lipm_stabilizer.walk_target import Target
 from lipm_walk_gen.generator import WalkGenerator
 from lipm_walk_gen.params import WalkParams
-from lipm_walk_gen.pattern import Footstep, PatternSample, StepCommand
+from lipm_walk_gen.pattern import Footstep, PatternSample
 
 from .params import SimParams
 from .robot import make_simulation
-from .sensors import SIDES, GroundTruth
+from .sensors import GroundTruth
 from .servo import JointCommand
 from .simulation import Simulation
 
@@ -44,13 +47,13 @@ class WalkLog:
     zmp: list[np.ndarray] = field(default_factory=list)  # contact ZMP (nan: no contact)
     sensor_zmp: list[np.ndarray] = field(default_factory=list)  # the stabilizer's estimate
     base_rotation: list[np.ndarray] = field(default_factory=list)
-    sole_position: dict[str, list[np.ndarray]] = field(
+    sole_position: dict[Side, list[np.ndarray]] = field(
         default_factory=lambda: {s: [] for s in SIDES}
     )
-    sole_rotation: dict[str, list[np.ndarray]] = field(
+    sole_rotation: dict[Side, list[np.ndarray]] = field(
         default_factory=lambda: {s: [] for s in SIDES}
     )
-    foot_force: dict[str, list[np.ndarray]] = field(default_factory=lambda: {s: [] for s in SIDES})
+    foot_force: dict[Side, list[np.ndarray]] = field(default_factory=lambda: {s: [] for s in SIDES})
     footsteps: list[Footstep] = field(default_factory=list)  # placed, from the generator
     fell_at: float | None = None
     wall_time: float = 0.0
@@ -102,8 +105,8 @@ class ClosedLoop:
         names = stabilizer.robot.joint_names
         self._index = sim.order(names)
         self._frames = {
-            "left": stabilizer.params.left_foot_frame,
-            "right": stabilizer.params.right_foot_frame,
+            Side.LEFT: stabilizer.params.left_foot_frame,
+            Side.RIGHT: stabilizer.params.right_foot_frame,
         }
 
     def _command(self, stamp: float, q: np.ndarray, v: np.ndarray, tau: np.ndarray) -> None:

@@ -22,16 +22,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from lipm_common.sides import SIDES, Support
+from lipm_walk_gen.footprint import convex_hull, convex_margin
 from lipm_walk_gen.params import WalkParams
-from lipm_walk_gen.pattern import SUPPORT_LEFT, SUPPORT_RIGHT
 
 from .closed_loop import WalkLog
-from .sensors import SIDES
 
 LOADED = 0.1  # share of the robot's weight on a foot for it to count as loaded
 CONTACT = 0.01  # ... for it to count in the support polygon
 MARGIN = 0.01  # [m]
-_SWINGS_WHEN = {"left": SUPPORT_RIGHT, "right": SUPPORT_LEFT}
 
 
 @dataclass(frozen=True)
@@ -62,42 +61,12 @@ def _runs(mask: np.ndarray) -> list[tuple[int, int]]:
     return list(zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1), strict=True))
 
 
-def _polygon_margin(point: np.ndarray, corners: np.ndarray) -> float:
-    """Signed distance of ``point`` inside the convex hull of ``corners`` (2-D)."""
-    hull = _convex_hull(corners)
-    margin = math.inf
-    for a, b in zip(hull, np.roll(hull, -1, axis=0), strict=True):
-        edge = b - a
-        normal = np.array([-edge[1], edge[0]]) / np.linalg.norm(edge)  # inward (CCW hull)
-        margin = min(margin, float((point - a) @ normal))
-    return margin
-
-
-def _convex_hull(points: np.ndarray) -> np.ndarray:
-    """Counter-clockwise hull (monotone chain)."""
-    pts = sorted((float(x), float(y)) for x, y in points)
-
-    def turn(o: tuple[float, float], a: tuple[float, float], b: tuple[float, float]) -> float:
-        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
-
-    def half(seq: list[tuple[float, float]]) -> list[tuple[float, float]]:
-        out: list[tuple[float, float]] = []
-        for p in seq:
-            while len(out) >= 2 and turn(out[-2], out[-1], p) <= 0:
-                out.pop()
-            out.append(p)
-        return out
-
-    lower, upper = half(pts), half(pts[::-1])
-    return np.array(lower[:-1] + upper[:-1])
-
-
 def evaluate(
-    log: WalkLog, walk: WalkParams, floor_rotation: np.ndarray, mass: float
+    log: WalkLog, walk: WalkParams, floor_rotation: np.ndarray, weight: float
 ) -> WalkMetrics:
-    """Metrics of ``log``; ``floor_rotation`` takes floor-plane axes to world axes."""
+    """Metrics of ``log``; ``floor_rotation`` takes floor-plane axes to world axes, ``weight``
+    is the robot's [N]."""
     to_floor = floor_rotation.T
-    weight = mass * 9.81
     support = log.arrays("support")
     dt = 1.0 / walk.rate
 
@@ -112,7 +81,7 @@ def evaluate(
     for step in log.footsteps:
         k = round((step.touchdown + walk.double_support_time) / dt)
         if k < len(log.t):
-            side = "left" if step.side == 1 else "right"
+            side = step.side
             planned = flat(step.pose.position[None])[0]
             foothold = max(foothold, float(np.linalg.norm(flat(soles[side][k][None])[0] - planned)))
 
@@ -120,7 +89,7 @@ def evaluate(
     for side in SIDES:
         normal_cos = rotations[side][:, :, 2] @ floor_rotation[:, 2]
         tilt = np.arccos(np.clip(normal_cos, -1.0, 1.0))
-        for start, stop in _runs(support != _SWINGS_WHEN[side]):
+        for start, stop in _runs(support != Support.of(side.other)):
             loaded = start + np.flatnonzero(loads[side][start:stop] >= LOADED * weight)
             if loaded.size:
                 xy = flat(soles[side][loaded])
@@ -143,7 +112,8 @@ def evaluate(
         if not corners:  # a contact ZMP from a grazing touch: no support polygon to be inside
             margins.append(-math.inf)
             continue
-        margins.append(_polygon_margin(flat(zmp[k][None])[0], flat(np.vstack(corners))))
+        hull = convex_hull(flat(np.vstack(corners)))
+        margins.append(float(convex_margin(hull, flat(zmp[k][None])[0])))
     margins_arr = np.array(margins)
 
     com_err = flat(log.arrays("com")) - flat(log.arrays("plan_com"))

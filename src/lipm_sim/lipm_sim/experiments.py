@@ -1,4 +1,4 @@
-"""The simulated experiments of issue 7, as plain functions (tests and ``sim_eval`` use them).
+"""The simulated experiments, as plain functions (tests and ``sim_eval`` use them).
 
 - ``paper_walk``: the paper's experiment (section 4.3: 19 steps of 0.8 s, forward, turning
   right, backward), from ``lipm_walk_gen.scenarios``.
@@ -18,9 +18,9 @@ from typing import Any
 import mujoco
 import numpy as np
 
+from lipm_common.step_command import StepCommand
 from lipm_stabilizer.params import StabilizerParams
 from lipm_walk_gen.params import WalkParams
-from lipm_walk_gen.pattern import StepCommand
 from lipm_walk_gen.scenarios import (
     PAPER_STEPS,
     STOP_STEPS,
@@ -81,7 +81,8 @@ def simulate(
     sm = loop.sim.sm
     rotation = np.zeros(9)
     mujoco.mju_quat2Mat(rotation, sm.model.geom_quat[sm.floor_geom])
-    return log, evaluate(log, walk.params, rotation.reshape(3, 3), sm.mass)
+    weight = -sm.mass * float(sm.model.opt.gravity[2])
+    return log, evaluate(log, walk.params, rotation.reshape(3, 3), weight)
 
 
 def largest_push_survived(

@@ -22,6 +22,8 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
+from lipm_common.sides import Side
+
 COMPILER = (
     '<mujoco><compiler discardvisual="true" balanceinertia="true" fusestatic="false" '
     'strippath="false" angle="radian"/></mujoco>'
@@ -69,7 +71,7 @@ class SimModel:
     imu_quat_adr: int
     imu_gyro_adr: int
     imu_accel_adr: int
-    feet: dict[str, Foot]  # "left", "right"
+    feet: dict[Side, Foot]
     floor_geom: int
     floor_normal: np.ndarray
     sole_clearance: float  # sole frame height above the underside of its collision box [m]
@@ -130,7 +132,7 @@ def _body(spec: mujoco.MjSpec, name: str) -> mujoco.MjsBody:
     return body
 
 
-def _add_sensors(spec: mujoco.MjSpec, options: ModelOptions, feet: dict[str, str]) -> None:
+def _add_sensors(spec: mujoco.MjSpec, options: ModelOptions, feet: dict[Side, str]) -> None:
     imu = _body(spec, options.imu_frame).add_site(name="imu")
     site_type = mujoco.mjtObj.mjOBJ_SITE
     spec.add_sensor(name="imu_quat", type=mujoco.mjtSensor.mjSENS_FRAMEQUAT,
@@ -140,10 +142,10 @@ def _add_sensors(spec: mujoco.MjSpec, options: ModelOptions, feet: dict[str, str
     spec.add_sensor(name="imu_accel", type=mujoco.mjtSensor.mjSENS_ACCELEROMETER,
                     objtype=site_type, objname=imu.name)
     for side, link in feet.items():
-        site = _body(spec, link).add_site(name=f"{side}_ankle")
-        spec.add_sensor(name=f"{side}_force", type=mujoco.mjtSensor.mjSENS_FORCE,
+        site = _body(spec, link).add_site(name=f"{side.label}_ankle")
+        spec.add_sensor(name=f"{side.label}_force", type=mujoco.mjtSensor.mjSENS_FORCE,
                         objtype=site_type, objname=site.name)
-        spec.add_sensor(name=f"{side}_torque", type=mujoco.mjtSensor.mjSENS_TORQUE,
+        spec.add_sensor(name=f"{side.label}_torque", type=mujoco.mjtSensor.mjSENS_TORQUE,
                         objtype=site_type, objname=site.name)
 
 
@@ -158,7 +160,7 @@ def build_model(
     root = spec.worldbody.first_body()
     root.add_freejoint(name="root_joint")
 
-    feet = {"left": options.left_foot_frame, "right": options.right_foot_frame}
+    feet = {Side.LEFT: options.left_foot_frame, Side.RIGHT: options.right_foot_frame}
     foot_links = {side: _body(spec, sole).parent.name for side, sole in feet.items()}
     for geom in spec.geoms:
         collides = geom.parent.name in foot_links.values()
@@ -193,23 +195,23 @@ def build_model(
 
 
 def _sole_clearance(
-    spec: mujoco.MjSpec, feet: dict[str, str], foot_links: dict[str, str]
+    spec: mujoco.MjSpec, feet: dict[Side, str], foot_links: dict[Side, str]
 ) -> float:
     """Height of the sole frame above the bottom of its foot's box (left foot; Talos: 3 mm).
 
     Both are in the foot link's frame, which the URDF aligns with the sole."""
-    link = _body(spec, foot_links["left"])
+    link = _body(spec, foot_links[Side.LEFT])
     boxes = [g for g in link.geoms if g.type == mujoco.mjtGeom.mjGEOM_BOX]
     if not boxes:
         raise ValueError(f"foot link {link.name!r} has no collision box")
     bottom = min(float(g.pos[2] - g.size[2]) for g in boxes)
-    return float(_body(spec, feet["left"]).pos[2]) - bottom
+    return float(_body(spec, feet[Side.LEFT]).pos[2]) - bottom
 
 
 def _index(
     model: mujoco.MjModel,
-    feet: dict[str, str],
-    foot_links: dict[str, str],
+    feet: dict[Side, str],
+    foot_links: dict[Side, str],
     normal: np.ndarray,
     clearance: float,
 ) -> SimModel:
@@ -235,9 +237,9 @@ def _index(
             sole=bid(feet[side]),
             geoms=tuple(g for g in range(model.ngeom) if model.geom_bodyid[g] == body
                         and model.geom_contype[g]),
-            force_adr=sid(f"{side}_force"),
-            torque_adr=sid(f"{side}_torque"),
-            site=mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, f"{side}_ankle"),
+            force_adr=sid(f"{side.label}_force"),
+            torque_adr=sid(f"{side.label}_torque"),
+            site=mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, f"{side.label}_ankle"),
         )
     return SimModel(
         model=model,

@@ -12,6 +12,9 @@ from typing import Any
 from lipm_common.param_spec import ParamSpec, validate
 from lipm_stabilizer.params import FOOT_FRAME_SPECS, check_robot_choice
 
+FALL_HEIGHT = 0.8
+"""[m] base height above the floor under which the robot has fallen (the default of fall_height)."""
+
 #: parameters the node takes while running (a push); the others apply at start-up
 LIVE_PARAMETERS = frozenset({"push_time", "push_impulse_x", "push_impulse_y", "push_duration"})
 
@@ -80,8 +83,9 @@ SPECS: tuple[ParamSpec, ...] = (
     ParamSpec("friction", 1.0, "sole-floor friction coefficient", low=0.05, high=3.0,
               read_only=True),
     ParamSpec(
-        "fall_height", 0.8, "base height above the floor under which the robot has fallen [m]",
-        low=0.0, high=3.0, read_only=True,
+        "fall_height", FALL_HEIGHT,
+        "base height above the floor under which the robot has fallen [m]", low=0.0, high=3.0,
+        read_only=True,
     ),
     ParamSpec("push_time", 0.0, "simulated time of the push (with a non-zero impulse) [s]",
               low=0.0, high=1e6),

@@ -12,6 +12,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
+from lipm_common.sides import SIDES
 from lipm_stabilizer.robot_model import example_robot_data_dir
 
 from .model import ModelOptions, build_model, floor_quaternion, group_state
@@ -77,7 +78,7 @@ def stand(sim: Simulation, q: np.ndarray, slope: tuple[float, float]) -> None:
     """Reset to joint posture ``q`` with the soles flat on the floor, centred on the origin."""
     sm, d = sim.sm, sim.data
     sim.reset(np.zeros(3), np.array([0.0, 0.0, 0.0, 1.0]), q)
-    soles = [d.xpos[sm.feet[s].sole].copy() for s in ("left", "right")]
+    soles = [d.xpos[sm.feet[s].sole].copy() for s in SIDES]
     mid = 0.5 * (soles[0] + soles[1])
     rot = np.zeros(9)
     quat = floor_quaternion(*slope)

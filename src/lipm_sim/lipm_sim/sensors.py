@@ -18,9 +18,9 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from .model import SimModel
+from lipm_common.sides import SIDES, Side
 
-SIDES = ("left", "right")
+from .model import SimModel
 
 
 def xyzw(wxyz: np.ndarray) -> np.ndarray:
@@ -54,7 +54,7 @@ class GroundTruth:
     base_orientation: np.ndarray  # x, y, z, w
     com: np.ndarray
     zmp: np.ndarray | None  # contact centre of pressure of both feet (None: no contact)
-    feet: dict[str, FootContact]
+    feet: dict[Side, FootContact]
 
 
 def read_imu(sm: SimModel, d: mujoco.MjData) -> ImuReading:
@@ -66,7 +66,7 @@ def read_imu(sm: SimModel, d: mujoco.MjData) -> ImuReading:
     )
 
 
-def read_foot_wrench(sm: SimModel, d: mujoco.MjData, side: str) -> FootWrench:
+def read_foot_wrench(sm: SimModel, d: mujoco.MjData, side: Side) -> FootWrench:
     foot, m, s = sm.feet[side], sm.model, d.sensordata
     site_rot = d.site_xmat[foot.site].reshape(3, 3)
     site_pos = d.site_xpos[foot.site]
@@ -79,11 +79,11 @@ def read_foot_wrench(sm: SimModel, d: mujoco.MjData, side: str) -> FootWrench:
     return FootWrench(force=sole_rot.T @ force, torque=sole_rot.T @ torque)
 
 
-def _contacts(sm: SimModel, d: mujoco.MjData) -> dict[str, list[tuple[np.ndarray, np.ndarray]]]:
+def _contacts(sm: SimModel, d: mujoco.MjData) -> dict[Side, list[tuple[np.ndarray, np.ndarray]]]:
     """(point, force of the floor on the foot, world) of every floor contact, per foot."""
     m = sm.model
     owner = {g: side for side in SIDES for g in sm.feet[side].geoms}
-    out: dict[str, list[tuple[np.ndarray, np.ndarray]]] = {side: [] for side in SIDES}
+    out: dict[Side, list[tuple[np.ndarray, np.ndarray]]] = {side: [] for side in SIDES}
     local = np.zeros(6)
     for i in range(d.ncon):
         c = d.contact[i]
@@ -126,6 +126,6 @@ def ground_truth(sm: SimModel, d: mujoco.MjData) -> GroundTruth:
         base_position=d.xpos[root].copy(),
         base_orientation=xyzw(d.xquat[root]),
         com=d.subtree_com[root].copy(),
-        zmp=_cop(contacts["left"] + contacts["right"], sm.floor_normal),
+        zmp=_cop(contacts[Side.LEFT] + contacts[Side.RIGHT], sm.floor_normal),
         feet=feet,
     )

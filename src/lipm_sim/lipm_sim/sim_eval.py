@@ -1,4 +1,4 @@
-"""``make sim-eval``: the simulated experiments of issue 7, printed as tables.
+"""``make sim-eval``: the simulated experiments, printed as tables.
 
     python -m lipm_sim.sim_eval [--quick]
 

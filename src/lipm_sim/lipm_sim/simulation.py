@@ -14,6 +14,8 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from lipm_common.sides import Side
+
 from .model import SimModel
 from .sensors import FootWrench, GroundTruth, ImuReading, ground_truth, read_foot_wrench, read_imu
 from .servo import JointCommand, JointServo
@@ -90,7 +92,7 @@ class Simulation:
     def imu(self) -> ImuReading:
         return read_imu(self.sm, self.data)
 
-    def foot_wrench(self, side: str) -> FootWrench:
+    def foot_wrench(self, side: Side) -> FootWrench:
         return read_foot_wrench(self.sm, self.data, side)
 
     def truth(self) -> GroundTruth:

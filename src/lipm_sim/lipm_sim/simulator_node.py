@@ -1,4 +1,4 @@
-"""ROS 2 node `simulator`: the MuJoCo robot under the node set (issue 7).
+"""ROS 2 node `simulator`: the MuJoCo robot under the node set.
 
 Only converts: the physics, the joint servo and the sensor read-out are `lipm_sim.simulation`.
 Subscribes `joint_command` (sensor_msgs/JointState: the stabilizer's `joint_states` remapped;
@@ -39,10 +39,10 @@ from std_msgs.msg import Header
 from lipm_common.diagnostics import ERROR, OK, diagnostic_array
 from lipm_common.node_main import run
 from lipm_common.ros_params import ParameterBinding, ParameterError
+from lipm_common.sides import SIDES, Side
 from lipm_common.tick_stats import TickStats
 from lipm_sim.params import LIVE_PARAMETERS, SPECS, SimParams
 from lipm_sim.robot import make_simulation
-from lipm_sim.sensors import SIDES
 from lipm_sim.servo import JointCommand
 from lipm_sim.simulation import Push
 
@@ -81,7 +81,7 @@ class SimulatorNode(Node):
         self._pub_joints = self.create_publisher(JointState, "joint_states", qos)
         self._pub_imu = self.create_publisher(Imu, "imu", qos)
         self._pub_wrench = {
-            s: self.create_publisher(WrenchStamped, f"{s}_foot_wrench", qos) for s in SIDES
+            s: self.create_publisher(WrenchStamped, f"{s.label}_foot_wrench", qos) for s in SIDES
         }
         self._pub_base = self.create_publisher(PoseStamped, "ground_truth/base_pose", qos)
         self._pub_com = self.create_publisher(PointStamped, "ground_truth/com", qos)
@@ -90,7 +90,7 @@ class SimulatorNode(Node):
         self.create_subscription(
             JointState, "joint_command", self._on_command, QoSProfile(depth=100)
         )
-        self._sole_frames = {"left": p.left_foot_frame, "right": p.right_foot_frame}
+        self._sole_frames = {Side.LEFT: p.left_foot_frame, Side.RIGHT: p.right_foot_frame}
         self._rejected = 0
         self._stats = TickStats()
         self._schedule_push(p)

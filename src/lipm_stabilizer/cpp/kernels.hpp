@@ -1,5 +1,5 @@
 // The stabilizer's compiled kernels: the per-tick Pinocchio work, written in C++ so that a
-// 200 Hz tick spends microseconds, not the interpreter's hundreds, on it (README, "Latency").
+// 200 Hz tick is not spent in the interpreter.
 // Each kernel works on a pinocchio.Model and pinocchio.Data owned by the Python side, so
 // Python code keeps reading the same Data (frame placements) after a call.
 #pragma once

@@ -17,7 +17,7 @@ and delta is estimated from two measurements that are good in different frequenc
   delta - delta_ddot / omega^2 away from the ZMP the commanded motion produces, which is the
   ZMP of the feed-forward's contact wrenches (whole body, with dx and u in it), not the LIPM
   reference: their difference is the swing leg's and the trunk's dynamics the robot realises
-  on purpose (in simulation 27 mm rms, stride-periodic). e_p = p_measured - p_feedforward
+  on purpose (periodic with the stride). e_p = p_measured - p_feedforward
   estimates delta at low frequency (there the delta_ddot term vanishes).
 delta = delta_tilt + b, where b follows e_p - delta_tilt through a first-order lag of time
 constant T (a complementary filter: the ZMP above 1 / T is left to the tilt). Signs: leaning or

@@ -12,7 +12,7 @@ The LIPM is a point mass: the whole body's motion (swing leg, angular momentum) 
 somewhat different contact wrench, which shows as a residual in the six floating-base rows of
 RNEA - sum J' w (``base_residual``). No joint torque can supply that residual, so torques
 computed with the first guess make the robot accelerate away from the plan (in simulation the
-support foot's ZMP drifted 4 cm off and the robot leaned 2 deg per step). The wrenches are
+support foot's ZMP drifts off and the robot leans a little more at every step). The wrenches are
 therefore corrected to cancel it exactly: in single support the support foot's wrench is the
 one the base rows determine; in double support the correction is shared by load (the
 least-norm correction weighted by each foot's share), so the torques realise the planned
@@ -29,11 +29,11 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
+from lipm_common.sides import Support
+
 from . import _native
 from .robot_model import RobotModel
 from .vec3 import cross
-
-SUPPORT_DOUBLE, SUPPORT_LEFT, SUPPORT_RIGHT = 0, 1, 2
 
 
 def left_share(zmp: np.ndarray, left: np.ndarray, right: np.ndarray) -> float:
@@ -48,12 +48,12 @@ def left_share(zmp: np.ndarray, left: np.ndarray, right: np.ndarray) -> float:
 
 
 def load_shares(
-    support: int, zmp: np.ndarray, left: np.ndarray, right: np.ndarray
+    support: Support, zmp: np.ndarray, left: np.ndarray, right: np.ndarray
 ) -> tuple[float, float]:
     """Fraction of the load on the left and on the right foot."""
-    if support == SUPPORT_LEFT:
+    if support is Support.LEFT:
         return 1.0, 0.0
-    if support == SUPPORT_RIGHT:
+    if support is Support.RIGHT:
         return 0.0, 1.0
     share = left_share(zmp, left, right)
     return share, 1.0 - share
@@ -104,7 +104,7 @@ class FeedForward:
         q: np.ndarray,
         v: np.ndarray,
         a: np.ndarray,
-        support: int,
+        support: Support,
         zmp: np.ndarray,
         com_acceleration: np.ndarray,
     ) -> FeedForwardResult:

@@ -9,8 +9,7 @@ URDF position limits and by the per-tick motion bound (URDF velocity limit x dt 
 configured limits for the base) around the previous tick's output.
 
 The solver runs compiled (``cpp/whole_body_ik.cpp``, on Pinocchio's C++ API): written with
-Pinocchio's Python calls it cost 59 us (p50) a tick back to back and 173 us with 5 ms pauses
-between ticks, almost all of it interpreter overhead; compiled, 9 and 41 us.
+Pinocchio's Python calls, interpreter overhead was most of its cost.
 """
 
 from __future__ import annotations

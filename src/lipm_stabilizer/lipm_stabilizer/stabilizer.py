@@ -1,33 +1,34 @@
 """Per-tick stabilizer pipeline (paper 4.2): feedback -> corrected targets -> IK -> torques.
 
-``Stabilizer.update`` takes one walk-target sample and returns the whole-body joint command.
-Sensor data (``set_imu``, ``set_wrench``) is optional: without it, or when it is older than
-``sensor_timeout`` at the target's stamp, the feedback states relax to zero and the output is
-the pure feed-forward IK (bit-for-bit when no sensor data ever arrived).
+``Stabilizer.update`` takes one walk-target sample and returns the whole-body joint command, in
+stages: what the sensors say (``_sense``), the two feedback laws and push recovery by stepping
+(``_adjusted_plan``), the sole and CoM targets they give (``_foot_targets``), the IK, the
+joint rates, the feed-forward torques. Sensor data (``set_imu``, ``set_wrench``) is optional:
+without it, or when it is older than ``sensor_timeout`` at the target's stamp, the feedback
+states relax to zero and the output is the pure feed-forward IK (exactly so when no sensor data
+ever arrived).
 """
 
 from __future__ import annotations
 
-import itertools
 import math
 import time
-from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 import pinocchio as pin
 
+from lipm_common.sides import SIDES, Side, Support
+
 from .feedback import InclinationControl, WorldWrench, ZmpFeedback, tilt_of, zmp_from_wrenches
-from .feedforward import SUPPORT_LEFT, SUPPORT_RIGHT, FeedForward, FeedForwardResult, load_shares
-from .ik import IKSettings, WholeBodyIK
+from .feedforward import FeedForward, FeedForwardResult, load_shares
+from .ik import IKResult, IKSettings, WholeBodyIK
 from .params import StabilizerParams
 from .robot_model import RobotModel, load_robot, resolve_robot_files
 from .stepping import StepAdjustment
 from .vec3 import cross, finite
-
-SIDES = ("left", "right")
-_SUPPORTS = (0, SUPPORT_LEFT, SUPPORT_RIGHT)
+from .walk_target import Target
 
 
 def _vector(value: Any, size: int, name: str) -> np.ndarray:
@@ -37,150 +38,24 @@ def _vector(value: Any, size: int, name: str) -> np.ndarray:
     return arr
 
 
-def _unit_quaternion(value: Any, name: str) -> np.ndarray:
-    quat = _vector(value, 4, name)
-    size = math.sqrt(float(quat @ quat))  # as np.linalg.norm: bit-identical normalisation
-    if abs(size - 1.0) > 0.1:
-        raise ValueError(f"{name} must be a unit quaternion x, y, z, w (norm {size:.3g})")
-    return quat / size
-
-
 def _rotation(quat_xyzw: np.ndarray) -> np.ndarray:
-    """Rotation matrix of a unit quaternion x, y, z, w: Eigen's formula, on floats."""
+    """Rotation matrix of a unit quaternion x, y, z, w."""
+    return pin.Quaternion(quat_xyzw).matrix()
+
+
+def _unit_rotation(value: Any, name: str) -> np.ndarray:
+    """The rotation of a quaternion x, y, z, w of norm 1 (within 0.1; normalised)."""
+    quat = _vector(value, 4, name)
+    norm = math.sqrt(float(quat @ quat))
+    if abs(norm - 1.0) > 0.1:
+        raise ValueError(f"{name} must be a unit quaternion x, y, z, w (norm {norm:.3g})")
+    return _rotation(quat / norm)
+
+
+def _heading(quat_xyzw: np.ndarray) -> float:
+    """Yaw of the x axis of a unit quaternion x, y, z, w, projected on the ground."""
     x, y, z, w = quat_xyzw.tolist()
-    tx, ty, tz = 2.0 * x, 2.0 * y, 2.0 * z
-    twx, twy, twz = tx * w, ty * w, tz * w
-    txx, txy, txz = tx * x, ty * x, tz * x
-    tyy, tyz, tzz = ty * y, tz * y, tz * z
-    return np.array(
-        (
-            (1.0 - (tyy + tzz), txy - twz, txz + twy),
-            (txy + twz, 1.0 - (txx + tzz), tyz - twx),
-            (txz - twy, tyz + twx, 1.0 - (txx + tyy)),
-        )
-    )
-
-
-def _yaw(quat_xyzw: np.ndarray) -> float:
-    """Heading of a unit quaternion: atan2(R[1, 0], R[0, 0]) with ``_rotation``'s terms."""
-    x, y, z, w = quat_xyzw.tolist()
-    ty, tz = 2.0 * y, 2.0 * z
-    return math.atan2(ty * x + tz * w, 1.0 - (ty * y + tz * z))
-
-
-# Target's vector fields in order: (field, part, size). Their 30 numbers in this order are
-# ``Target.of_values``'s input, and the layout of lipm_msgs/WalkTarget from com on.
-_LAYOUT = (
-    ("com", None, 3),
-    ("com_velocity", None, 3),
-    ("com_acceleration", None, 3),
-    ("zmp", None, 3),
-    ("left_foot", "position", 3),
-    ("left_foot", "orientation", 4),
-    ("right_foot", "position", 3),
-    ("right_foot", "orientation", 4),
-    ("base_orientation", None, 4),
-)
-_STOPS = list(itertools.accumulate(size for _, _, size in _LAYOUT))
-_SPANS = [  # (field, start, stop) in those numbers
-    (field, stop - size, stop) for (field, _, size), stop in zip(_LAYOUT, _STOPS, strict=True)
-]
-_QUATERNIONS = [span for span in _SPANS if span[2] - span[1] == 4]
-
-
-def _places() -> tuple[tuple[str, slice | tuple[slice, slice]], ...]:
-    """Each Target field's place in those numbers: a slice, or (position, orientation)."""
-    places: dict[str, list[slice]] = {}
-    for field, a, b in _SPANS:
-        places.setdefault(field, []).append(slice(a, b))
-    return tuple((f, s[0] if len(s) == 1 else (s[0], s[1])) for f, s in places.items())
-
-
-_PLACES = _places()
-_COM_Z, _ZMP_Z = (next(a for f, a, _ in _SPANS if f == name) + 2 for name in ("com", "zmp"))
-
-
-@dataclass(frozen=True)
-class Target:
-    """One walk-target sample (the core's view of lipm_msgs/WalkTarget).
-
-    Construction validates and normalizes; ``ValueError`` on bad input.
-    """
-
-    stamp: float
-    support: int  # 0 double, 1 left, 2 right
-    com: np.ndarray
-    com_velocity: np.ndarray
-    com_acceleration: np.ndarray
-    zmp: np.ndarray
-    left_foot: tuple[np.ndarray, np.ndarray]  # position, quaternion x, y, z, w
-    right_foot: tuple[np.ndarray, np.ndarray]
-    base_orientation: np.ndarray  # quaternion x, y, z, w
-
-    @classmethod
-    def of_sample(cls, sample: Any) -> Target:
-        """The target of one walk-generator sample (``lipm_walk_gen.pattern.PatternSample``,
-        read by attribute so that this package does not depend on the generator)."""
-        return cls(
-            stamp=sample.t,
-            support=sample.support,
-            com=sample.com,
-            com_velocity=sample.com_velocity,
-            com_acceleration=sample.com_acceleration,
-            zmp=sample.zmp,
-            left_foot=(sample.left_foot.position, sample.left_foot.quaternion),
-            right_foot=(sample.right_foot.position, sample.right_foot.quaternion),
-            base_orientation=sample.base_orientation,
-        )
-
-    @classmethod
-    def of_values(cls, stamp: float, support: int, values: Sequence[float]) -> Target:
-        """The target of the 30 numbers of its vector fields in ``_LAYOUT`` order (a raw
-        WalkTarget's own): validated as a whole, without the per-field
-        conversions (a fifth of their cost)."""
-        target = object.__new__(cls)
-        target._settle(stamp, support, list(values))
-        return target
-
-    def __post_init__(self) -> None:
-        parts = []
-        for field, part, size in _LAYOUT:
-            value = getattr(self, field)
-            name = field
-            if part == "position":
-                value, name = value[0], f"{field} position"
-            elif part == "orientation":
-                value = value[1]
-            arr = np.asarray(value, dtype=float).reshape(-1)
-            if arr.size != size:
-                raise ValueError(f"{name} must be {size} finite numbers (got {value!r})")
-            parts.append(arr)
-        self._settle(self.stamp, self.support, np.concatenate(parts).tolist())
-
-    def _settle(self, stamp: float, support: int, values: list[float]) -> None:
-        """Check ``values`` (``_LAYOUT``), normalize the quaternions (in place) and set every
-        field."""
-        if not math.isfinite(stamp):
-            raise ValueError(f"stamp must be finite (got {stamp})")
-        if support not in _SUPPORTS:
-            raise ValueError(f"support must be 0, 1 or 2 (got {support!r})")
-        if not finite(values):
-            bad = next(field for field, a, b in _SPANS if not finite(values[a:b]))
-            raise ValueError(f"{bad} must be finite (got {values!r})")
-        for field, a, b in _QUATERNIONS:
-            qx, qy, qz, qw = values[a:b]
-            size = math.sqrt(qx * qx + qy * qy + qz * qz + qw * qw)
-            if abs(size - 1.0) > 0.1:
-                raise ValueError(f"{field} must be a unit quaternion x, y, z, w (norm {size:.3g})")
-            values[a:b] = qx / size, qy / size, qz / size, qw / size
-        if values[_COM_Z] - values[_ZMP_Z] < 0.05:
-            raise ValueError("com must be at least 5 cm above the zmp")
-        x = np.array(values)
-        put = object.__setattr__
-        put(self, "stamp", stamp)
-        put(self, "support", support)
-        for field, place in _PLACES:
-            put(self, field, x[place] if type(place) is slice else (x[place[0]], x[place[1]]))
+    return math.atan2(2.0 * (x * y + z * w), 1.0 - 2.0 * (y * y + z * z))
 
 
 @dataclass(frozen=True)
@@ -204,11 +79,32 @@ class _Imu:
 
 @dataclass(frozen=True)
 class _Wrench:
-    side: str
+    side: Side
     stamp: float
     frame_id: int
     force: np.ndarray  # sensor frame
     torque: np.ndarray
+
+
+@dataclass(frozen=True)
+class _Sensed:
+    """What the fresh sensor data says at one target's stamp (None: not measured)."""
+
+    tilt: np.ndarray | None  # body tilt against the plan (``tilt_of``), world x, y
+    tilt_rate: np.ndarray | None  # IMU angular velocity, world x, y
+    zmp: np.ndarray | None  # measured ZMP from the foot wrenches
+    zmp_error: np.ndarray | None  # measured - feed-forward ZMP, x, y
+    loaded: dict[Side, bool]  # per foot with a fresh wrench: at least min_contact_force
+
+
+@dataclass(frozen=True)
+class _Plan:
+    """The walk target moved under the robot by push recovery (the plan itself without it)."""
+
+    feet: tuple[np.ndarray, np.ndarray]  # sole positions, left and right
+    zmp: np.ndarray
+    com: np.ndarray
+    steps: dict[Side, np.ndarray]  # landing offsets of each foot, world x, y
 
 
 def load(params: StabilizerParams) -> RobotModel:
@@ -258,17 +154,17 @@ class Stabilizer:
             p.step_adjust_deadband,
             p.step_adjust_limit,
             p.step_adjust_frequency,
-            float(np.linalg.norm(r.full.gravity.linear)),
+            r.gravity,
         )
         data = r.full.createData()
         pin.framesForwardKinematics(r.full, data, r.q_ref_full)
         imu_id = r.frame_id(p.imu_frame)
         # imu -> base rotation at the reference posture (the IK keeps the torso there)
         self._imu_to_base = data.oMf[imu_id].rotation.T @ data.oMi[1].rotation
-        self._sole_frame = {"left": r.left_frame_full, "right": r.right_frame_full}
+        self._sole_frame = {Side.LEFT: r.left_frame_full, Side.RIGHT: r.right_frame_full}
         self._foot_joint = {s: r.full.frames[f].parentJoint for s, f in self._sole_frame.items()}
         self._imu: _Imu | None = None
-        self._wrench: dict[str, _Wrench] = {}
+        self._wrench: dict[Side, _Wrench] = {}
         self._contact = [1.0, 1.0]  # ramped contact weight of each foot for inclination control
         self._q_prev: np.ndarray | None = None  # reduced
         self._v_prev: np.ndarray | None = None
@@ -285,7 +181,7 @@ class Stabilizer:
         try:
             if not math.isfinite(stamp):
                 raise ValueError("stamp")
-            rot = _rotation(_unit_quaternion(orientation_xyzw, "orientation"))
+            rot = _unit_rotation(orientation_xyzw, "orientation")
             omega = rot @ _vector(angular_velocity, 3, "angular_velocity")
         except (ValueError, TypeError):
             self.rejected_imu += 1
@@ -293,7 +189,7 @@ class Stabilizer:
         self._imu = _Imu(float(stamp), rot @ self._imu_to_base, omega)
         return True
 
-    def set_wrench(self, side: str, stamp: float, frame: str, force: Any, torque: Any) -> bool:
+    def set_wrench(self, side: Side, stamp: float, frame: str, force: Any, torque: Any) -> bool:
         """Foot force/torque sample of ``side`` in model frame ``frame`` (a frame fixed to that
         foot), the ground's wrench on the robot about the frame origin. False (and counted) if
         not finite, of an unknown side, or in a frame not attached to that foot."""
@@ -302,7 +198,7 @@ class Stabilizer:
                 raise ValueError("side/stamp")
             fid = self.robot.frame_id(frame)
             if self.robot.full.frames[fid].parentJoint != self._foot_joint[side]:
-                raise ValueError(f"frame {frame!r} is not attached to the {side} foot")
+                raise ValueError(f"frame {frame!r} is not attached to the {side.label} foot")
             sample = _Wrench(
                 side, float(stamp), fid, _vector(force, 3, "force"), _vector(torque, 3, "torque")
             )
@@ -317,7 +213,7 @@ class Stabilizer:
 
     def _zmps(
         self, stamp: float
-    ) -> tuple[np.ndarray | None, np.ndarray | None, dict[str, bool]]:
+    ) -> tuple[np.ndarray | None, np.ndarray | None, dict[Side, bool]]:
         """Measured ZMP (from the fresh foot wrenches) and the ZMP of the contact wrenches the
         previous output's feed-forward assumed, both placed with that output's FK; None
         without fresh wrenches. Third: per foot with a fresh wrench, whether its vertical
@@ -328,7 +224,7 @@ class Stabilizer:
             return None, None, {}
         soles = {s: self._ff.placement(f).translation.tolist() for s, f in self._sole_frame.items()}
         world = []
-        loaded: dict[str, bool] = {}
+        loaded: dict[Side, bool] = {}
         for w in fresh:
             oMs = self._ff.placement(w.frame_id)
             rot = oMs.rotation
@@ -344,38 +240,74 @@ class Stabilizer:
         limit = self.params.min_contact_force
         return zmp_from_wrenches(world, limit), zmp_from_wrenches(planned, limit), loaded
 
-    # ---- per tick -----------------------------------------------------------------------------
+    # ---- the stages of a tick -----------------------------------------------------------------
     def _dt(self, stamp: float) -> float:
         prev = self._stamp_prev
         step = stamp - prev if prev is not None else 0.0
         return step if 0.0 < step <= 10.0 * self.params.dt else self.params.dt
 
+    def _sense(self, target: Target, base_rotation: np.ndarray) -> _Sensed:
+        """The fresh IMU's tilt against the planned base orientation, the fresh wrenches' ZMP."""
+        imu = self._imu
+        tilt = tilt_rate = None
+        if imu is not None and self._fresh(target.stamp, imu.stamp):
+            tilt, tilt_rate = tilt_of(imu.base_rotation, base_rotation), imu.angular_velocity[:2]
+        zmp, planned, loaded = self._zmps(target.stamp)
+        error = None if zmp is None or planned is None else (zmp - planned)[:2]
+        return _Sensed(tilt, tilt_rate, zmp, error, loaded)
+
+    def _adjusted_plan(self, target: Target, sensed: _Sensed, height: float, dt: float) -> _Plan:
+        """The plan with push recovery's landing offsets (``stepping``): the feet moved by
+        them, the reference ZMP and the CoM by the shares the feet carry."""
+        stepping = self._stepping
+        support = target.support
+        support_quaternion = target.right_foot[1] if support is Support.RIGHT else (
+            target.left_foot[1])
+        steps = stepping.update(support, sensed.tilt, sensed.tilt_rate, height,
+                                _heading(support_quaternion), sensed.loaded, dt)
+        feet = (target.left_foot[0], target.right_foot[0])
+        if not stepping.active():
+            return _Plan(feet, target.zmp, target.com, steps)
+        shares = load_shares(support, target.zmp, feet[0], feet[1])
+        zmp_shift, com_shift = stepping.shifts(shares, target.com, feet[0], feet[1])
+        moved = tuple(pos + np.array((o[0], o[1], 0.0))
+                      for pos, o in zip(feet, (steps[Side.LEFT], steps[Side.RIGHT]), strict=True))
+        return _Plan(
+            (moved[0], moved[1]),
+            target.zmp + np.array((zmp_shift[0], zmp_shift[1], 0.0)),
+            target.com + np.array((com_shift[0], com_shift[1], 0.0)),
+            steps,
+        )
+
     def _foot_targets(
-        self,
-        target: Target,
-        positions: tuple[np.ndarray, np.ndarray],
-        zmp: np.ndarray,
-        theta: np.ndarray,
-        dt: float,
+        self, target: Target, plan: _Plan, theta: np.ndarray, dt: float
     ) -> list[pin.SE3]:
-        """Sole targets at ``positions`` (the plan's, shifted by the landing offsets), the
-        contacting ones rotated about ``zmp`` (the shifted reference ZMP) by theta."""
+        """Sole targets at the plan's positions, the contacting ones rotated about the plan's
+        ZMP by the inclination correction theta (ramped in and out over contact changes)."""
         ramp = dt / self.params.inclination_time_constant
         weights = self._contact
-        for i, contact in enumerate(
-            (target.support != SUPPORT_RIGHT, target.support != SUPPORT_LEFT)
-        ):
-            weights[i] += min(max(float(contact) - weights[i], -ramp), ramp)
+        for i, side in enumerate(SIDES):
+            contact = float(target.support.carries(side))
+            weights[i] += min(max(contact - weights[i], -ramp), ramp)
         feet = []
         quats = (target.left_foot[1], target.right_foot[1])
         tilted = bool(theta.any())
-        for pos, quat, weight in zip(positions, quats, weights, strict=True):
-            foot = pin.XYZQUATToSE3(np.concatenate((pos, quat)))  # Eigen's rotation, as _rotation
+        zmp = plan.zmp
+        for pos, quat, weight in zip(plan.feet, quats, weights, strict=True):
+            foot = pin.XYZQUATToSE3(np.concatenate((pos, quat)))
             if weight > 0.0 and tilted:
                 tilt = pin.exp3(np.array([theta[0], theta[1], 0.0]) * weight)
                 foot = pin.SE3(tilt @ foot.rotation, zmp + tilt @ (pos - zmp))
             feet.append(foot)
         return feet
+
+    def _rates(self, q: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
+        """Joint velocity and acceleration: backward differences of the published postures."""
+        nv = self.robot.reduced.nv
+        if self._q_prev is None or self._v_prev is None:
+            return np.zeros(nv), np.zeros(nv)
+        v = pin.difference(self.robot.reduced, self._q_prev, q) / dt
+        return v, (v - self._v_prev) / dt
 
     def update(self, target: Target) -> Output:
         """One tick: the joint command for ``target``."""
@@ -383,41 +315,13 @@ class Stabilizer:
         r = self.robot
         dt = self._dt(target.stamp)
         base_rot = _rotation(target.base_orientation)
-
-        imu = self._imu
-        tilt = tilt_rate = None
-        if imu is not None and self._fresh(target.stamp, imu.stamp):
-            tilt, tilt_rate = tilt_of(imu.base_rotation, base_rot), imu.angular_velocity[:2]
-        theta = self._inclination.update(tilt, tilt_rate, dt)
-        zmp, planned, loaded = self._zmps(target.stamp)
-        error = None if zmp is None or planned is None else (zmp - planned)[:2]
+        sensed = self._sense(target, base_rot)
         height = target.com[2] - target.zmp[2]
-        offset = self._zmp.update(error, tilt, height, dt)
-
-        feet = (target.left_foot[0], target.right_foot[0])
-        ref_zmp, com = target.zmp, target.com
-        stepping = self._stepping
-        on_right = target.support == SUPPORT_RIGHT
-        steps = stepping.update(
-            target.support,
-            tilt,
-            tilt_rate,
-            height,
-            _yaw(target.right_foot[1] if on_right else target.left_foot[1]),
-            loaded,
-            dt,
-        )
-        if stepping.active():
-            shares = load_shares(target.support, target.zmp, feet[0], feet[1])
-            zmp_shift, com_shift = stepping.shifts(shares, target.com, feet[0], feet[1])
-            feet = tuple(
-                pos + np.array((o[0], o[1], 0.0))
-                for pos, o in zip(feet, (steps["left"], steps["right"]), strict=True)
-            )
-            ref_zmp = ref_zmp + np.array((zmp_shift[0], zmp_shift[1], 0.0))
-            com = com + np.array((com_shift[0], com_shift[1], 0.0))
-        left, right = self._foot_targets(target, feet, ref_zmp, theta, dt)
-        com_acc = target.com_acceleration
+        theta = self._inclination.update(sensed.tilt, sensed.tilt_rate, dt)
+        offset = self._zmp.update(sensed.zmp_error, sensed.tilt, height, dt)
+        plan = self._adjusted_plan(target, sensed, height, dt)
+        left, right = self._foot_targets(target, plan, theta, dt)
+        com, com_acc = plan.com, target.com_acceleration
         if offset.any():
             com = com + np.array([offset[0], offset[1], 0.0])
             acc = self._zmp.acceleration
@@ -427,19 +331,31 @@ class Stabilizer:
         ik_time = time.perf_counter() - ik_start
 
         q = res.q
-        if self._q_prev is None or self._v_prev is None:
-            v = np.zeros(r.reduced.nv)
-            a = np.zeros(r.reduced.nv)
-        else:
-            v = pin.difference(r.reduced, self._q_prev, q) / dt
-            a = (v - self._v_prev) / dt
+        v, a = self._rates(q, dt)
         q_full, v_full = r.full_q(q), r.full_v(v)
-        ff = self._ff.compute(q_full, v_full, r.full_v(a), target.support, ref_zmp, com_acc)
+        ff = self._ff.compute(q_full, v_full, r.full_v(a), target.support, plan.zmp, com_acc)
         self._q_prev, self._v_prev, self._ff_prev = q, v, ff
         self._stamp_prev = target.stamp
         self.unreachable_ticks += res.unreachable
+        diagnostics = self._diagnostics(res, ff, theta, offset, plan)
+        diagnostics["ik_time"] = ik_time
+        diagnostics["compute_time"] = time.perf_counter() - start
+        return Output(
+            joint_names=list(r.joint_names),
+            q=q_full[7:].copy(),
+            v=v_full[6:],
+            tau=ff.tau,
+            base_position=q_full[0:3].copy(),
+            base_orientation=q_full[3:7].copy(),
+            measured_zmp=sensed.zmp,
+            diagnostics=diagnostics,
+        )
 
-        diagnostics = {
+    def _diagnostics(
+        self, res: IKResult, ff: FeedForwardResult, theta: np.ndarray, offset: np.ndarray,
+        plan: _Plan,
+    ) -> dict[str, Any]:
+        return {
             "foot_position_error": res.foot_position_error,
             "foot_orientation_error": res.foot_orientation_error,
             "com_error": res.com_error,
@@ -453,22 +369,10 @@ class Stabilizer:
             "rejected_wrench": self.rejected_wrench,
             "inclination_correction": theta.copy(),
             "com_offset": offset.copy(),
-            "step_offset_left": steps["left"].copy(),
-            "step_offset_right": steps["right"].copy(),
-            "capture_point_error": stepping.error.copy(),
+            "step_offset_left": plan.steps[Side.LEFT].copy(),
+            "step_offset_right": plan.steps[Side.RIGHT].copy(),
+            "capture_point_error": self._stepping.error.copy(),
             "worst_effort_ratio": ff.worst_effort_ratio,
             "effort_clipped": ff.effort_clipped,
             "dynamics_residual": ff.base_residual,
-            "ik_time": ik_time,
-            "compute_time": time.perf_counter() - start,
         }
-        return Output(
-            joint_names=list(r.joint_names),
-            q=q_full[7:].copy(),
-            v=v_full[6:],
-            tau=ff.tau,
-            base_position=q_full[0:3].copy(),
-            base_orientation=q_full[3:7].copy(),
-            measured_zmp=zmp,
-            diagnostics=diagnostics,
-        )

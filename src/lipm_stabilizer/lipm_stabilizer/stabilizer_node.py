@@ -31,9 +31,11 @@ from lipm_common import cdr
 from lipm_common.diagnostics import OK, WARN, diagnostic_array
 from lipm_common.node_main import run
 from lipm_common.ros_params import ParameterBinding, ParameterError
+from lipm_common.sides import Side
 from lipm_common.tick_stats import TickStats
 from lipm_stabilizer.params import SPECS, StabilizerParams
-from lipm_stabilizer.stabilizer import Stabilizer, Target
+from lipm_stabilizer.stabilizer import Stabilizer
+from lipm_stabilizer.walk_target import Target
 from lipm_stabilizer.wire import JointStateWriter, walk_target
 
 NODE_NAME = "stabilizer"
@@ -51,10 +53,6 @@ def _set_xyz(msg: Point, v: np.ndarray) -> None:
     msg.x, msg.y, msg.z = v.tolist()
 
 
-def _foot(pose: Pose) -> tuple[np.ndarray, np.ndarray]:
-    return _xyz(pose.position), _xyzw(pose.orientation)
-
-
 def _stamp(msg) -> tuple[int, int]:
     return msg.sec, msg.nanosec
 
@@ -69,19 +67,18 @@ def _seconds(stamp) -> float:
     return stamp.sec + stamp.nanosec * 1e-9
 
 
+def _values(pose: Pose) -> list[float]:
+    p, o = pose.position, pose.orientation
+    return [p.x, p.y, p.z, o.x, o.y, o.z, o.w]
+
+
 def target_from_msg(msg: WalkTarget) -> Target:
     """The core's target of one WalkTarget sample."""
-    return Target(
-        stamp=_seconds(msg.header.stamp),
-        support=msg.support,
-        com=_xyz(msg.com),
-        com_velocity=_xyz(msg.com_velocity),
-        com_acceleration=_xyz(msg.com_acceleration),
-        zmp=_xyz(msg.zmp),
-        left_foot=_foot(msg.left_foot),
-        right_foot=_foot(msg.right_foot),
-        base_orientation=_xyzw(msg.base_orientation),
-    )
+    vectors = (msg.com, msg.com_velocity, msg.com_acceleration, msg.zmp)
+    return Target.of_values(_seconds(msg.header.stamp), msg.support, [
+        *(c for v in vectors for c in (v.x, v.y, v.z)),
+        *_values(msg.left_foot), *_values(msg.right_foot), *_xyzw(msg.base_orientation),
+    ])
 
 
 def take_walk_target(data: bytes) -> tuple[Target, tuple[int, int], str]:
@@ -117,12 +114,11 @@ class StabilizerNode(Node):
         )
         sensor_qos = QoSProfile(depth=5)
         self.create_subscription(Imu, "imu", self._on_imu, sensor_qos)
-        self.create_subscription(
-            WrenchStamped, "left_foot_wrench", lambda m: self._on_wrench("left", m), sensor_qos
-        )
-        self.create_subscription(
-            WrenchStamped, "right_foot_wrench", lambda m: self._on_wrench("right", m), sensor_qos
-        )
+        for side in (Side.LEFT, Side.RIGHT):
+            self.create_subscription(
+                WrenchStamped, f"{side.label}_foot_wrench",
+                lambda m, side=side: self._on_wrench(side, m), sensor_qos,
+            )
         self._stats = TickStats()
         # output messages reused from tick to tick (see the module docstring)
         self._joints = JointState(name=list(self._core.robot.joint_names))
@@ -152,13 +148,13 @@ class StabilizerNode(Node):
         ):
             self.get_logger().warn("rejected an imu message", throttle_duration_sec=5.0)
 
-    def _on_wrench(self, side: str, msg: WrenchStamped) -> None:
+    def _on_wrench(self, side: Side, msg: WrenchStamped) -> None:
         w = msg.wrench
         if not self._core.set_wrench(
             side, _seconds(msg.header.stamp), msg.header.frame_id, _xyz(w.force), _xyz(w.torque)
         ):
             self.get_logger().warn(
-                f"rejected a {side}_foot_wrench message (frame '{msg.header.frame_id}')",
+                f"rejected a {side.label}_foot_wrench message (frame '{msg.header.frame_id}')",
                 throttle_duration_sec=5.0,
             )
 

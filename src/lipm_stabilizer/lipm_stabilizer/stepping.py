@@ -56,10 +56,9 @@ import math
 
 import numpy as np
 
-from .feedforward import SUPPORT_LEFT, SUPPORT_RIGHT, left_share
+from lipm_common.sides import SIDES, Side, Support
 
-SIDES = ("left", "right")
-_SWING_WHEN = {"left": SUPPORT_RIGHT, "right": SUPPORT_LEFT}
+from .feedforward import left_share
 
 
 def capture_point_error(
@@ -111,15 +110,15 @@ class StepAdjustment:
 
     def update(
         self,
-        support: int,
+        support: Support,
         tilt: np.ndarray | None,
         tilt_rate: np.ndarray | None,
         height: float,
         support_yaw: float,
-        loaded: dict[str, bool],
+        loaded: dict[Side, bool],
         dt: float,
-    ) -> dict[str, np.ndarray]:
-        """Advance one tick. ``support`` is the plan's (0 double, 1 left, 2 right);
+    ) -> dict[Side, np.ndarray]:
+        """Advance one tick. ``support`` is the plan's;
         ``support_yaw`` the support sole's heading; ``loaded[side]`` whether that foot's
         measured vertical force is at least ``min_contact_force`` (False when not measured)."""
         if not self.enabled:
@@ -131,14 +130,13 @@ class StepAdjustment:
             return self.offset
         w = self._w
         for side in SIDES:
-            swinging = support == _SWING_WHEN[side] and not loaded.get(side, False)
+            swinging = support.swing is side and not loaded.get(side, False)
             if not swinging:
                 self.velocity[side] = np.zeros(2)  # in contact: held where it is
                 continue
             goal = np.zeros(2)
             if sensed:
-                sign = 1.0 if side == "left" else -1.0
-                outward = sign * np.array((-math.sin(support_yaw), math.cos(support_yaw)))
+                outward = side.sign * np.array((-math.sin(support_yaw), math.cos(support_yaw)))
                 goal = landing_goal(self.error, self._gain, self._deadband, self._limit, outward)
             o, v = self.offset[side], self.velocity[side]
             v = v + (w * w * (goal - o) - 2.0 * w * v) * dt
@@ -155,6 +153,6 @@ class StepAdjustment:
     ) -> tuple[np.ndarray, np.ndarray]:
         """(zmp_shift, com_shift), world x, y: the offsets weighted by the load ``shares``
         (left, right) and by the CoM's position along the planned soles' segment."""
-        o_l, o_r = self.offset["left"], self.offset["right"]
+        o_l, o_r = self.offset[Side.LEFT], self.offset[Side.RIGHT]
         c = left_share(com, left, right)
         return shares[0] * o_l + shares[1] * o_r, c * o_l + (1.0 - c) * o_r

@@ -1,10 +1,9 @@
 """The stabilizer's 200 Hz messages as raw CDR bytes: WalkTarget in, JointState out.
 
 Why raw: see ``lipm_common.cdr``; together the two conversions cost the node more than the
-whole-body IK. Layouts (lipm_msgs/WalkTarget, sensor_msgs/JointState) after the std_msgs/Header:
-
-- WalkTarget: ``lipm_common.cdr.WALK_TARGET_*`` (next_footstep is not read).
-- JointState: sequence<string> name, then sequence<float64> position, velocity, effort.
+whole-body IK. The WalkTarget layout is ``walk_target.FIELDS`` (read up to base_orientation;
+next_footstep is not used); a JointState is its header, then sequence<string> name and
+sequence<float64> position, velocity, effort.
 """
 
 from __future__ import annotations
@@ -16,24 +15,42 @@ import numpy as np
 
 from lipm_common import cdr
 
-from .stabilizer import Target
+from .walk_target import FIELDS, FLOATS, Target
+
+_PRIMITIVES = {"uint8": "B", "uint32": "I"}
+
+
+def _layout() -> list[tuple[str, int, str]]:
+    """(field, number of values, struct code) of WalkTarget's fields after the header, through
+    base_orientation (all of fixed size)."""
+    layout = []
+    for name, kind in FIELDS[1:]:
+        count, code = (1, _PRIMITIVES[kind]) if kind in _PRIMITIVES else (FLOATS[kind], "d")
+        layout.append((name, count, code))
+        if name == "base_orientation":
+            return layout
+    raise AssertionError("WalkTarget has no base_orientation")
+
+
+_LAYOUT = _layout()
+_RUNS = cdr.fixed_fields([f"{count}{code}" for _, count, code in _LAYOUT])
+_NAMES = [name for name, _, _ in _LAYOUT]
+_SUPPORT = sum(count for _, count, _ in _LAYOUT[: _NAMES.index("support")])
+_VALUES = sum(count for _, count, _ in _LAYOUT[: _NAMES.index("com")])
+"""Where support and the target's numbers start in what ``cdr.read_fixed`` returns."""
 
 
 def walk_target(data: bytes) -> tuple[Target, tuple[int, int], str]:
     """The core's target, the header stamp (sec, nanosec) and frame of a plain little-endian
     CDR WalkTarget (``cdr.is_plain_little_endian``).
 
-    ``ValueError`` as ``Target`` raises it, or when the bytes are too short."""
+    ``ValueError`` as ``Target.of_values`` raises it, or when the bytes are too short."""
     try:
         (sec, nanosec), frame_id, end = cdr.read_header(data)
-        offset = cdr.align(end, 4)
-        _, support = cdr.WALK_TARGET_INDEX.unpack_from(data, offset)
-        values = cdr.WALK_TARGET_VALUES.unpack_from(
-            data, cdr.align(offset + cdr.WALK_TARGET_INDEX.size, 8)
-        )
+        values = cdr.read_fixed(data, end, _RUNS)
     except struct.error:
         raise ValueError(f"a WalkTarget of {len(data)} bytes is truncated") from None
-    target = Target.of_values(sec + nanosec * 1e-9, support, values[1:])  # after the phase
+    target = Target.of_values(sec + nanosec * 1e-9, int(values[_SUPPORT]), values[_VALUES:])
     return target, (sec, nanosec), frame_id
 
 

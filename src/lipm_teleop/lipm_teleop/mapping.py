@@ -17,20 +17,9 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
+from lipm_common.step_command import STOP, StepCommand
+
 from .params import TeleopParams
-
-
-@dataclass(frozen=True)
-class StepCommand:
-    """What to do with the steps not yet fixed (lipm_msgs/StepCommand without the header)."""
-
-    walk: bool
-    stride_x: float  # [m] per step, forward positive
-    stride_y: float  # [m] per step, left positive
-    turn: float  # [rad] per step, counter-clockwise positive
-
-
-STOP = StepCommand(walk=False, stride_x=0.0, stride_y=0.0, turn=0.0)
 
 
 @dataclass

@@ -19,8 +19,8 @@ from lipm_common.diagnostics import OK, WARN, diagnostic_array
 from lipm_common.node_main import run
 from lipm_common.param_spec import Value
 from lipm_common.ros_params import ParameterBinding
+from lipm_common.step_command import StepCommand as CoreCommand
 from lipm_teleop.mapping import KIND_CLAMPED, KIND_NON_FINITE, KIND_SHORT, Teleop
-from lipm_teleop.mapping import StepCommand as CoreCommand
 from lipm_teleop.params import NODE_NAME, SPECS, TeleopParams, load_params
 
 # Bad input repeats with every Joy message: warn about each kind at most this often. A timeout

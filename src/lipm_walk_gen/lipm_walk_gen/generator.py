@@ -29,22 +29,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from lipm_common.sides import Side, Support
+from lipm_common.step_command import StepCommand
 from lipm_walk_gen.foot_placement import State, StepTiming, foothold, periodic_end_states
 from lipm_walk_gen.lipm import PlanarMotion
 from lipm_walk_gen.params import WalkParams
-from lipm_walk_gen.pattern import (
-    LEFT,
-    RIGHT,
-    SUPPORT_DOUBLE,
-    SUPPORT_LEFT,
-    SUPPORT_RIGHT,
-    FootPose,
-    Footstep,
-    PatternSample,
-    StepCommand,
-    other_side,
-    side_sign,
-)
+from lipm_walk_gen.pattern import FootPose, Footstep, PatternSample
 from lipm_walk_gen.plane import ConstraintPlane
 from lipm_walk_gen.rotation import yaw_quaternion
 from lipm_walk_gen.start_stop import (
@@ -65,15 +55,13 @@ from lipm_walk_gen.swing import Pose2, SwingTrajectory
 HISTORY = 64
 """How many placed footholds ``footsteps()`` keeps."""
 
-_SUPPORT_OF = {LEFT: SUPPORT_LEFT, RIGHT: SUPPORT_RIGHT}
-
 
 @dataclass(frozen=True, slots=True)
 class _Step:
     """A fixed foothold, in the planar form the planner works with."""
 
     index: int
-    side: int
+    side: Side
     pose: Pose2
     touchdown: float
     closing: bool = False
@@ -85,9 +73,9 @@ class _Step:
 @dataclass(frozen=True, slots=True)
 class _Phase:
     motion: PlanarMotion
-    support: int
+    support: Support
     swing: SwingTrajectory | None = None
-    swing_side: int = LEFT
+    swing_side: Side = Side.LEFT
 
 
 class WalkGenerator:
@@ -103,9 +91,9 @@ class WalkGenerator:
         self.rejected_commands = 0
         self.clamped_commands = 0
         self._command = StepCommand(walk=False)
-        self._desired: tuple[StepCommand, dict[int, State]] | None = None
+        self._desired: tuple[StepCommand, dict[Side, State]] | None = None
         half = 0.5 * params.step_width
-        self._feet: dict[int, Pose2] = {LEFT: (0.0, half, 0.0), RIGHT: (0.0, -half, 0.0)}
+        self._feet: dict[Side, Pose2] = {Side.LEFT: (0.0, half, 0.0), Side.RIGHT: (0.0, -half, 0.0)}
         self._foot_poses = {side: self._foot_pose(pose) for side, pose in self._feet.items()}
         self._placed: deque[_Step] = deque(maxlen=HISTORY)
         self._landed = 0
@@ -194,10 +182,10 @@ class WalkGenerator:
         x, vx, ax, px = motion.x.state(tau)
         y, vy, ay, py = motion.y.state(tau)
         plane = self.plane
-        left, right = self._foot_poses[LEFT], self._foot_poses[RIGHT]
+        left, right = self._foot_poses[Side.LEFT], self._foot_poses[Side.RIGHT]
         if phase.swing is not None:
             swing = self._swing_pose(phase.swing, t)
-            if phase.swing_side == LEFT:
+            if phase.swing_side == Side.LEFT:
                 left = swing
             else:
                 right = swing
@@ -218,26 +206,26 @@ class WalkGenerator:
 
     # ----------------------------------------------------------------- planning
     def _rest_phase(self, t0: float) -> _Phase:
-        (lx, ly, _), (rx, ry, _) = self._feet[LEFT], self._feet[RIGHT]
+        (lx, ly, _), (rx, ry, _) = self._feet[Side.LEFT], self._feet[Side.RIGHT]
         mid = (0.5 * (lx + rx), 0.5 * (ly + ry))
         motion = PlanarMotion.from_state(
             t0, math.inf, (mid[0],), (mid[1],), mid, (0.0, 0.0), self.timing.t_c
         )
-        return _Phase(motion, SUPPORT_DOUBLE)
+        return _Phase(motion, Support.DOUBLE)
 
-    def _desired_states(self) -> dict[int, State]:
+    def _desired_states(self) -> dict[Side, State]:
         """End-of-single-support state of the periodic gait, per side, for the command."""
         command = self._command
         if self._desired is None or self._desired[0] != command:
-            left = commanded_step(command, LEFT, self.params)
-            right = commanded_step(command, RIGHT, self.params)
+            left = commanded_step(command, Side.LEFT, self.params)
+            right = commanded_step(command, Side.RIGHT, self.params)
             s_left, s_right = periodic_end_states(left, right, self.timing)
-            self._desired = (command, {LEFT: s_left, RIGHT: s_right})
+            self._desired = (command, {Side.LEFT: s_left, Side.RIGHT: s_right})
         return self._desired[1]
 
     def _start(self, t0: float) -> None:
         """Plan the weight shift and the first single support from rest (walk = true)."""
-        support_side = other_side(first_swing_side(self._command))
+        support_side = first_swing_side(self._command).other
         support = self._feet[support_side]
         rest = self._phase.motion
         mid = (rest.x.zmp[0], rest.y.zmp[0])
@@ -247,7 +235,7 @@ class WalkGenerator:
         )
         mid_single = t0 + shift.duration + 0.5 * self.timing.single_support
         self._yaw_knots = deque([(t0, support[2]), (mid_single, support[2])])
-        self._queue.append(_Phase(shift, SUPPORT_DOUBLE))
+        self._queue.append(_Phase(shift, Support.DOUBLE))
         com, vel = shift.end_state()
         self._plan_single_support(t0 + shift.duration, com, vel, support_side, (0.0, 0.0))
         self._phase = self._queue.popleft()
@@ -257,13 +245,13 @@ class WalkGenerator:
         t0: float,
         com: tuple[float, float],
         vel: tuple[float, float],
-        support_side: int,
+        support_side: Side,
         zmp_offset: tuple[float, float],
     ) -> None:
         """Queue the single support on ``support_side``; fix its target foothold if needed."""
         timing, params = self.timing, self.params
         support = self._feet[support_side]
-        swing_side = other_side(support_side)
+        swing_side = support_side.other
         zmp = (support[0] + zmp_offset[0], support[1] + zmp_offset[1])
         motion = PlanarMotion.from_state(
             t0, timing.single_support, (zmp[0],), (zmp[1],), com, vel, timing.t_c
@@ -273,13 +261,13 @@ class WalkGenerator:
         target = self._planned[0]
         swing = SwingTrajectory(
             t0, timing.single_support, self._feet[swing_side], target.pose, support,
-            side_sign(swing_side), params.swing_height,
+            swing_side.sign, params.swing_height,
             (params.foot_length, params.foot_width, params.min_foot_separation),
         )
-        self._queue.append(_Phase(motion, _SUPPORT_OF[support_side], swing, swing_side))
+        self._queue.append(_Phase(motion, Support.of(support_side), swing, swing_side))
         self._next_footstep = self._footstep(target)
 
-    def _fix_next(self, motion: PlanarMotion, support: Pose2, side: int, touchdown: float) -> None:
+    def _fix_next(self, motion: PlanarMotion, support: Pose2, side: Side, touchdown: float) -> None:
         """Fix the foothold that lands at ``touchdown`` or, on a stop, capture + closing."""
         params, timing = self.params, self.timing
         end_com, vel = motion.end_state()
@@ -297,8 +285,8 @@ class WalkGenerator:
             self._yaw_knots.append((touchdown + mid_support, yaw))
             return
         yaw = support[2]
-        closing = other_side(side)
-        sign = side_sign(closing)
+        closing = side.other
+        sign = closing.sign
         xy = capture_foothold(com, vel, yaw, sign, timing, params.step_width)
         capture = keep_clear(support, (xy[0], xy[1], yaw), side, params)
         offset = capture_zmp_offset(com, vel, capture, sign, timing, params)
@@ -336,17 +324,17 @@ class WalkGenerator:
         t0 = step.touchdown
         com, vel = ending.motion.end_state()
         if step.closing:
-            other = self._feet[other_side(step.side)]
+            other = self._feet[step.side.other]
             mid = (0.5 * (step.pose[0] + other[0]), 0.5 * (step.pose[1] + other[1]))
             motion = rest_motion(t0, com, vel, mid, step.pose[2], self.timing, self.params)
-            self._queue.append(_Phase(motion, SUPPORT_DOUBLE))
+            self._queue.append(_Phase(motion, Support.DOUBLE))
             self._next_footstep = None
             return
         t_dbl = self.timing.double_support
         ds = PlanarMotion.from_state(
             t0, t_dbl, (com[0], vel[0]), (com[1], vel[1]), com, vel, self.timing.t_c
         )
-        self._queue.append(_Phase(ds, SUPPORT_DOUBLE))
+        self._queue.append(_Phase(ds, Support.DOUBLE))
         start = (com[0] + vel[0] * t_dbl, com[1] + vel[1] * t_dbl)
         self._plan_single_support(t0 + t_dbl, start, vel, step.side, step.zmp_offset)
 
@@ -380,4 +368,4 @@ class WalkGenerator:
 
     def _idle_footstep(self, t: float) -> Footstep:
         """At rest (or settling) no step is planned: the left foot where it stands, now."""
-        return Footstep(self._landed, LEFT, self._foot_poses[LEFT], t)
+        return Footstep(self._landed, Side.LEFT, self._foot_poses[Side.LEFT], t)

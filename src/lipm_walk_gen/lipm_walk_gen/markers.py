@@ -5,16 +5,16 @@ from __future__ import annotations
 
 import numpy as np
 from geometry_msgs.msg import Point, Pose, Vector3
-from lipm_msgs.msg import Footstep as FootstepMsg
 from lipm_msgs.msg import Footsteps
 from std_msgs.msg import ColorRGBA, Header
 from visualization_msgs.msg import Marker
 
+from lipm_common.sides import Side
 from lipm_walk_gen.footprint import support_polygon
 from lipm_walk_gen.messages import point
 from lipm_walk_gen.params import WalkParams
-from lipm_walk_gen.pattern import SUPPORT_LEFT, SUPPORT_RIGHT, PatternSample
-from lipm_walk_gen.recording import heading
+from lipm_walk_gen.pattern import PatternSample
+from lipm_walk_gen.rotation import heading
 
 LEFT_COLOR = (0.15, 0.45, 0.95)
 RIGHT_COLOR = (0.95, 0.35, 0.15)
@@ -27,7 +27,7 @@ def footstep_markers(header: Header, steps: Footsteps, p: WalkParams) -> list[Ma
     markers = [Marker(header=header, action=Marker.DELETEALL)]
     for ns, group, alpha in (("placed", steps.placed, 0.35), ("planned", steps.planned, 0.9)):
         for i, f in enumerate(group):
-            r, g, b = LEFT_COLOR if f.side == FootstepMsg.LEFT else RIGHT_COLOR
+            r, g, b = LEFT_COLOR if f.side == Side.LEFT else RIGHT_COLOR
             markers.append(
                 Marker(
                     header=header,
@@ -59,8 +59,8 @@ def support_markers(header: Header, s: PatternSample, p: WalkParams) -> list[Mar
     """The support polygon of this instant (the stance sole, or the hull of both), ZMP, CoM."""
     feet = [
         f
-        for side, f in ((SUPPORT_LEFT, s.left_foot), (SUPPORT_RIGHT, s.right_foot))
-        if s.support in (side, 0)
+        for side, f in ((Side.LEFT, s.left_foot), (Side.RIGHT, s.right_foot))
+        if s.support.carries(side)
     ]
     hull = support_polygon(
         [(f.position[0], f.position[1], float(heading(f.quaternion))) for f in feet],

@@ -2,10 +2,6 @@
 
 Pattern time t (seconds since the generator started) becomes a stamp as
 ``origin_ns + round(t * 1e9)``: integer nanoseconds, so 200 Hz samples are exactly 5 ms apart.
-
-The 200 Hz path writes each WalkTarget as raw CDR bytes (``walk_target_cdr``, published as
-they are): rclpy's serialisation of the nested message, even filled in place, costs about twice
-as much as the whole publication of the bytes (see ``lipm_common.cdr``).
 """
 
 from __future__ import annotations
@@ -18,7 +14,6 @@ from lipm_msgs.msg import Footstep as FootstepMsg
 from lipm_msgs.msg import WalkTarget
 from std_msgs.msg import Header
 
-from lipm_common import cdr
 from lipm_walk_gen.pattern import FootPose, Footstep, PatternSample
 
 
@@ -64,9 +59,12 @@ def footstep_msg(f: Footstep, origin_ns: int) -> FootstepMsg:
     return _fill_footstep(FootstepMsg(), f, origin_ns)
 
 
-def walk_target_msg(header: Header, s: PatternSample, origin_ns: int) -> WalkTarget:
-    """One sample as a WalkTarget; ``header``: stamp and frame."""
-    msg = WalkTarget(header=header)
+def fill_walk_target(
+    msg: WalkTarget, header: Header, s: PatternSample, origin_ns: int
+) -> WalkTarget:
+    """``msg`` set to one sample (``header``: its stamp and frame); the node reuses one message
+    from tick to tick."""
+    msg.header = header
     msg.step_index, msg.support, msg.phase = s.step_index, s.support, float(s.phase)
     _set_xyz(msg.com, s.com)
     _set_xyz(msg.com_velocity, s.com_velocity)
@@ -78,35 +76,3 @@ def walk_target_msg(header: Header, s: PatternSample, origin_ns: int) -> WalkTar
     _fill_footstep(msg.next_footstep, s.next_footstep, origin_ns)
     return msg
 
-
-def _pose_values(foot: FootPose) -> list[float]:
-    return [*foot.position.tolist(), *foot.quaternion.tolist()]
-
-
-def walk_target_cdr(
-    stamp: tuple[int, int], frame_id: str, s: PatternSample, origin_ns: int
-) -> bytes:
-    """``walk_target_msg`` of a header (``stamp`` as (sec, nanosec), ``frame_id``) as plain
-    little-endian CDR, the bytes rclpy would publish: no message objects on the 200 Hz path."""
-    out = bytearray(cdr.ENCAPSULATION)
-    out += cdr.header(stamp, frame_id)
-    cdr.pad(out, 4)
-    out += cdr.WALK_TARGET_INDEX.pack(s.step_index, s.support)
-    cdr.pad(out, 8)
-    out += cdr.WALK_TARGET_VALUES.pack(
-        s.phase,
-        *s.com.tolist(),
-        *s.com_velocity.tolist(),
-        *s.com_acceleration.tolist(),
-        *s.zmp.tolist(),
-        *_pose_values(s.left_foot),
-        *_pose_values(s.right_foot),
-        *s.base_orientation.tolist(),
-    )
-    step = s.next_footstep
-    out += cdr.WALK_TARGET_INDEX.pack(step.index, step.side)
-    cdr.pad(out, 8)
-    out += cdr.WALK_TARGET_FOOTSTEP.pack(
-        *_pose_values(step.pose), *stamp_parts(origin_ns, step.touchdown)
-    )
-    return bytes(out)

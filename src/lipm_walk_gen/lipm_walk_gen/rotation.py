@@ -1,8 +1,10 @@
-"""Yaw angles and quaternions in ROS order (x, y, z, w), on plain floats."""
+"""Yaw angles and quaternions in ROS order (x, y, z, w), on plain floats (``heading``: arrays)."""
 
 from __future__ import annotations
 
 import math
+
+import numpy as np
 
 Quaternion = tuple[float, float, float, float]
 
@@ -27,3 +29,9 @@ def multiply(a: Quaternion, b: Quaternion) -> Quaternion:
         aw * bz + ax * by - ay * bx + az * bw,
         aw * bw - ax * bx - ay * by - az * bz,
     )
+
+
+def heading(quaternions: np.ndarray) -> np.ndarray:
+    """Yaw of the x axis of (x, y, z, w) quaternions (..., 4), projected on the ground."""
+    x, y, z, w = np.moveaxis(np.asarray(quaternions, dtype=float), -1, 0)
+    return np.arctan2(2.0 * (x * y + z * w), 1.0 - 2.0 * (y * y + z * z))

@@ -10,9 +10,10 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+from lipm_common.step_command import StepCommand
 from lipm_walk_gen.generator import WalkGenerator
 from lipm_walk_gen.params import WalkParams
-from lipm_walk_gen.pattern import PatternSample, StepCommand
+from lipm_walk_gen.pattern import PatternSample
 
 TimedCommand = tuple[float, StepCommand]
 """(pattern time [s] at which the command is sent, command)."""

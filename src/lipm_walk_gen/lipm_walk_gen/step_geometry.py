@@ -1,6 +1,6 @@
 """Where a commanded step puts the next foot relative to the support foot.
 
-Conventions (issue items 3, 8, 9):
+Conventions:
 - The walking frame turns by ``turn`` at every foot place (paper 3.3, Fig. 8: pi/10 per step
   closes a circle in 20 steps); the landing foot's yaw is the support foot's yaw + turn.
 - Stepping while turning: the stride (stride_x, stride_y) is applied along the step's
@@ -19,9 +19,10 @@ from __future__ import annotations
 
 import math
 
+from lipm_common.sides import Side
+from lipm_common.step_command import StepCommand
 from lipm_walk_gen.footprint import lateral_clearance
 from lipm_walk_gen.params import WalkParams
-from lipm_walk_gen.pattern import LEFT, RIGHT, StepCommand, side_sign
 from lipm_walk_gen.swing import Pose2
 
 Step = tuple[float, float, float]
@@ -47,21 +48,21 @@ def clamp(command: StepCommand, params: WalkParams) -> StepCommand:
     )
 
 
-def first_swing_side(command: StepCommand) -> int:
+def first_swing_side(command: StepCommand) -> Side:
     """The foot that leaves first: the one on the side of the lateral stride, else of the turn."""
     if command.stride_y != 0.0:
-        return LEFT if command.stride_y > 0.0 else RIGHT
-    return RIGHT if command.turn < 0.0 else LEFT
+        return Side.LEFT if command.stride_y > 0.0 else Side.RIGHT
+    return Side.RIGHT if command.turn < 0.0 else Side.LEFT
 
 
-def commanded_step(command: StepCommand, landing_side: int, params: WalkParams) -> Step:
+def commanded_step(command: StepCommand, landing_side: Side, params: WalkParams) -> Step:
     """The periodic gait's step for ``command`` landing foot ``landing_side`` (see module doc).
 
     With the walking frame W midway between the ankles, W_{k+1} = W_k + R(mid) (s_x, s_y_k) and
     ankles at +-w/2 across their own heading, the landing ankle relative to the support ankle is
     R(turn / 2)(s_x, s_y_k + sign w cos(turn / 2)) in the support frame.
     """
-    sign = side_sign(landing_side)
+    sign = landing_side.sign
     outward = command.stride_y * sign > 0.0
     s_y = 2.0 * command.stride_y if outward else 0.0
     half = 0.5 * command.turn
@@ -79,10 +80,10 @@ def _clear(dy: float, relative_yaw: float, sign: float, params: WalkParams) -> f
     return sign * max(sign * dy, least)
 
 
-def keep_clear(support: Pose2, landing: Pose2, landing_side: int, params: WalkParams) -> Pose2:
+def keep_clear(support: Pose2, landing: Pose2, landing_side: Side, params: WalkParams) -> Pose2:
     """``landing`` moved outward along the support foot's lateral axis if it is too close."""
     c, s = math.cos(support[2]), math.sin(support[2])
     rx, ry = landing[0] - support[0], landing[1] - support[1]
     dx, dy = c * rx + s * ry, -s * rx + c * ry
-    dy = _clear(dy, landing[2] - support[2], side_sign(landing_side), params)
+    dy = _clear(dy, landing[2] - support[2], landing_side.sign, params)
     return support[0] + c * dx - s * dy, support[1] + s * dx + c * dy, landing[2]

@@ -13,7 +13,6 @@ from __future__ import annotations
 import math
 import time
 
-from builtin_interfaces.msg import Time as TimeMsg
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PointStamped, Twist
 from lipm_msgs.msg import Footstep as FootstepMsg
@@ -28,13 +27,13 @@ from lipm_common.diagnostics import OK, WARN, diagnostic_array
 from lipm_common.node_main import run
 from lipm_common.param_spec import Value
 from lipm_common.ros_params import ParameterBinding
+from lipm_common.step_command import StepCommand as CoreCommand
 from lipm_common.tick_stats import TickStats
 from lipm_walk_gen.generator import WalkGenerator
 from lipm_walk_gen.markers import footstep_markers, support_markers
-from lipm_walk_gen.messages import footstep_msg, point, stamp_parts, walk_target_cdr
+from lipm_walk_gen.messages import fill_walk_target, footstep_msg, pattern_stamp, point
 from lipm_walk_gen.params import SPECS, WalkParams
 from lipm_walk_gen.pattern import PatternSample
-from lipm_walk_gen.pattern import StepCommand as CoreCommand
 
 NODE_NAME = "walk_generator"
 # Parameters a walking generator can take at once; the others change the pattern's timing or
@@ -70,6 +69,7 @@ class WalkGeneratorNode(Node):
         self._footsteps_key: tuple | None = None
         self._placed_msgs: dict[int, FootstepMsg] = {}  # by step index
         self._marker_every = max(1, round(p.rate / MARKER_RATE))
+        self._target = WalkTarget()
         self.create_timer(1.0 / p.rate, self._on_tick)
         self.create_timer(1.0, self._publish_diagnostics)
         self.get_logger().info(
@@ -144,24 +144,18 @@ class WalkGeneratorNode(Node):
         t = k / rate
         sample = self._gen.sample(t)
         origin = self._start.nanoseconds
-        stamp, frame_id = stamp_parts(origin, t), self._binding.params.frame_id
-        self._pub_target.publish(walk_target_cdr(stamp, frame_id, sample, origin))
-        # The plotting and viewing topics (and their Header) cost only when someone listens.
-        com = self._pub_com.get_subscription_count() > 0
-        zmp = self._pub_zmp.get_subscription_count() > 0
-        plan = self._plan_changed(sample)
-        markers = k % self._marker_every == 0 and self._pub_markers.get_subscription_count() > 0
-        if com or zmp or plan or markers:
-            header = Header(stamp=TimeMsg(sec=stamp[0], nanosec=stamp[1]), frame_id=frame_id)
-            if com:
-                self._pub_com.publish(PointStamped(header=header, point=point(sample.com)))
-            if zmp:
-                self._pub_zmp.publish(PointStamped(header=header, point=point(sample.zmp)))
-            if plan:
-                self._publish_footsteps(header, sample)
-            if markers:
-                support = support_markers(header, sample, self._binding.params)
-                self._pub_markers.publish(MarkerArray(markers=support))
+        header = Header(stamp=pattern_stamp(origin, t), frame_id=self._binding.params.frame_id)
+        self._pub_target.publish(fill_walk_target(self._target, header, sample, origin))
+        # The plotting and viewing topics cost only when someone listens.
+        if self._pub_com.get_subscription_count() > 0:
+            self._pub_com.publish(PointStamped(header=header, point=point(sample.com)))
+        if self._pub_zmp.get_subscription_count() > 0:
+            self._pub_zmp.publish(PointStamped(header=header, point=point(sample.zmp)))
+        if self._plan_changed(sample):
+            self._publish_footsteps(header, sample)
+        if k % self._marker_every == 0 and self._pub_markers.get_subscription_count() > 0:
+            support = support_markers(header, sample, self._binding.params)
+            self._pub_markers.publish(MarkerArray(markers=support))
         self._stats.tick(now.nanoseconds * 1e-9, time.perf_counter() - began)
 
     def _plan_changed(self, sample: PatternSample) -> bool:

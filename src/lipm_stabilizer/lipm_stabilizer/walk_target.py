@@ -1,0 +1,128 @@
+"""One walk-target sample as the stabilizer takes it: lipm_msgs/WalkTarget without ROS types.
+
+``FIELDS`` is the message's layout, written once: its fields in order with their ROS types (a
+unit test compares it with the generated message). From it come ``Target``'s fields and their
+places in the flat list of numbers that ``Target.of_values`` validates, and the raw-CDR
+reader's layout (``wire``). ``Target.of_values`` is the one way a target is made: from raw
+bytes, from a message, or from a walk-generator sample.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from lipm_common.sides import Support
+
+FIELDS: tuple[tuple[str, str], ...] = (
+    ("header", "std_msgs/Header"),
+    ("step_index", "uint32"),
+    ("support", "uint8"),
+    ("phase", "double"),
+    ("com", "geometry_msgs/Point"),
+    ("com_velocity", "geometry_msgs/Vector3"),
+    ("com_acceleration", "geometry_msgs/Vector3"),
+    ("zmp", "geometry_msgs/Point"),
+    ("left_foot", "geometry_msgs/Pose"),
+    ("right_foot", "geometry_msgs/Pose"),
+    ("base_orientation", "geometry_msgs/Quaternion"),
+    ("next_footstep", "lipm_msgs/Footstep"),
+)
+"""lipm_msgs/WalkTarget's fields in order, as ``WalkTarget.get_fields_and_field_types()``."""
+
+FLOATS = {
+    "double": 1,
+    "geometry_msgs/Point": 3,
+    "geometry_msgs/Vector3": 3,
+    "geometry_msgs/Quaternion": 4,
+    "geometry_msgs/Pose": 7,  # position, then orientation x, y, z, w
+}
+"""How many float64 a field of each of these types holds, in order."""
+
+_NAMES = [name for name, _ in FIELDS]
+VECTOR_FIELDS = tuple(_NAMES[_NAMES.index("com") : _NAMES.index("base_orientation") + 1])
+"""The fields a ``Target`` holds beside stamp and support, in message order."""
+
+
+def _spans() -> dict[str, slice]:
+    spans, start = {}, 0
+    for name, kind in FIELDS:
+        if name in VECTOR_FIELDS:
+            spans[name] = slice(start, start + FLOATS[kind])
+            start += FLOATS[kind]
+    return spans
+
+
+SPANS = _spans()
+"""Each vector field's place in ``Target.of_values``' numbers."""
+SIZE = max(s.stop for s in SPANS.values())
+_QUATERNIONS = tuple(
+    (name, slice(s.stop - 4, s.stop)) for name, s in SPANS.items()
+    if dict(FIELDS)[name] in ("geometry_msgs/Quaternion", "geometry_msgs/Pose")
+)
+_COM_Z, _ZMP_Z = SPANS["com"].start + 2, SPANS["zmp"].start + 2
+
+
+@dataclass(frozen=True)
+class Target:
+    """One walk-target sample, validated; made by ``of_values`` (or ``of_sample``)."""
+
+    stamp: float
+    support: Support
+    com: np.ndarray
+    com_velocity: np.ndarray
+    com_acceleration: np.ndarray
+    zmp: np.ndarray
+    left_foot: tuple[np.ndarray, np.ndarray]  # position, quaternion x, y, z, w
+    right_foot: tuple[np.ndarray, np.ndarray]
+    base_orientation: np.ndarray  # quaternion x, y, z, w
+
+    @classmethod
+    def of_values(cls, stamp: float, support: int, values: Sequence[float]) -> Target:
+        """The target of the ``SIZE`` numbers of its vector fields in message order (``SPANS``).
+
+        Every number must be finite, every quaternion of unit norm (within 0.1: it is then
+        normalised) and the CoM at least 5 cm above the ZMP; ``ValueError`` says which is not.
+        """
+        if not math.isfinite(stamp):
+            raise ValueError(f"stamp must be finite (got {stamp})")
+        try:
+            phase = Support(support)
+        except ValueError:
+            raise ValueError(f"support must be 0, 1 or 2 (got {support!r})") from None
+        x = list(map(float, values))  # Python floats: the same arithmetic from any source
+        if len(x) != SIZE:
+            raise ValueError(f"a target has {SIZE} numbers (got {len(x)})")
+        if not all(map(math.isfinite, x)):
+            bad = next(n for n, s in SPANS.items() if not all(map(math.isfinite, x[s])))
+            raise ValueError(f"{bad} must be finite (got {x[SPANS[bad]]!r})")
+        for name, span in _QUATERNIONS:
+            norm = math.sqrt(sum(q * q for q in x[span]))
+            if abs(norm - 1.0) > 0.1:
+                raise ValueError(f"{name} must be a unit quaternion x, y, z, w (norm {norm:.3g})")
+            x[span] = [q / norm for q in x[span]]
+        if x[_COM_Z] - x[_ZMP_Z] < 0.05:
+            raise ValueError("com must be at least 5 cm above the zmp")
+        a = np.array(x)
+        poses = {name: (a[s.start : s.start + 3], a[s.start + 3 : s.stop])
+                 for name, s in SPANS.items() if dict(FIELDS)[name] == "geometry_msgs/Pose"}
+        return cls(
+            float(stamp), phase, a[SPANS["com"]], a[SPANS["com_velocity"]],
+            a[SPANS["com_acceleration"]], a[SPANS["zmp"]], poses["left_foot"],
+            poses["right_foot"], a[SPANS["base_orientation"]],
+        )
+
+    @classmethod
+    def of_sample(cls, sample: Any) -> Target:
+        """The target of one walk-generator sample (``lipm_walk_gen.pattern.PatternSample``,
+        read by attribute: this package does not depend on the generator)."""
+        return cls.of_values(sample.t, sample.support, [
+            *sample.com, *sample.com_velocity, *sample.com_acceleration, *sample.zmp,
+            *sample.left_foot.position, *sample.left_foot.quaternion,
+            *sample.right_foot.position, *sample.right_foot.quaternion,
+            *sample.base_orientation,
+        ])

@@ -1,0 +1,56 @@
+"""plot_walk: pictures and summary from a bag, also from one without the demo's extra topic."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from walk_bags import STEPS
+
+from lipm_analysis.plot_walk import main, write_outputs
+
+pytestmark = pytest.mark.unit
+
+PICTURES = ("walk_topview.png", "walk_timeseries.png", "walk_robot.png")
+
+
+def test_all_outputs_from_a_demo_bag(walk_bag: Path, tmp_path: Path):
+    written = write_outputs(walk_bag, tmp_path, "test walk")
+    assert [p.name for p in written] == [*PICTURES, "summary.txt"]
+    for name in PICTURES:
+        assert (tmp_path / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    text = (tmp_path / "summary.txt").read_text()
+    assert f"steps taken: {STEPS}" in text
+    assert "IK residuals, FK of joint_states vs walk_target" in text
+    assert "base from base_pose" in text
+
+
+def test_cli_on_a_bag_of_the_contract_topics_only(contract_bag: Path, tmp_path: Path, capsys):
+    assert main([str(contract_bag), "--output", str(tmp_path)]) == 0
+    assert all((tmp_path / name).is_file() for name in PICTURES)
+    assert "base from the support sole" in (tmp_path / "summary.txt").read_text()
+    assert str(tmp_path / "summary.txt") in capsys.readouterr().out
+
+
+def test_a_bag_without_joint_states_gives_what_it_can(tmp_path: Path, capsys):
+    from walk_bags import write_walk_bag
+
+    from lipm_analysis.bag_io import WALK_TOPICS
+
+    bag = tmp_path / "walk_only"
+    write_walk_bag(bag, {"walk_target": WALK_TOPICS["walk_target"]})
+    written = write_outputs(bag, tmp_path / "out")
+    assert [p.name for p in written] == ["walk_topview.png", "walk_timeseries.png",
+                                         "summary.txt"]
+    assert "no joint_states" in capsys.readouterr().err
+    text = (tmp_path / "out" / "summary.txt").read_text()
+    assert "latency: needs joy and step_command" in text
+
+
+def test_a_simulated_run_draws_the_simulated_robot(sim_bag: Path, tmp_path: Path):
+    written = write_outputs(sim_bag, tmp_path, "test sim walk")
+    assert [p.name for p in written] == [*PICTURES, "summary.txt"]
+    text = (tmp_path / "summary.txt").read_text()
+    # the stabilizer's output, not the measured joints, against the targets
+    assert "IK residuals, FK of joint_command vs walk_target" in text
+    assert "base from base_pose" in text and "fell: no" in text

@@ -1,0 +1,187 @@
+"""walk_generator through ROS: the 200 Hz pattern clock, commands in, timeout, bad commands."""
+
+from __future__ import annotations
+
+import itertools
+import math
+
+import numpy as np
+import pytest
+from geometry_msgs.msg import Twist
+from lipm_msgs.msg import Footsteps, StepCommand, WalkTarget
+
+pytestmark = pytest.mark.ros
+
+PERIOD_NS = 5_000_000  # 200 Hz
+
+
+def _stamp_ns(msg: WalkTarget) -> int:
+    return msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+
+
+def _com_x(msgs: list[WalkTarget]) -> np.ndarray:
+    return np.array([m.com.x for m in msgs])
+
+
+def _finite(msg: WalkTarget) -> bool:
+    values = [msg.com.x, msg.com.y, msg.com.z, msg.zmp.x, msg.zmp.y, msg.zmp.z, msg.phase]
+    values += [msg.com_velocity.x, msg.com_velocity.y, msg.com_acceleration.x]
+    for pose in (msg.left_foot, msg.right_foot):
+        values += [pose.position.x, pose.position.y, pose.position.z, pose.orientation.w]
+    values += [msg.base_orientation.z, msg.base_orientation.w]
+    return all(math.isfinite(v) for v in values)
+
+
+def _start(ros, nodes, *params: str):
+    targets = ros.subscribe(WalkTarget, "walk_target")
+    ros_args: tuple[str, ...] = ()
+    for p in params:
+        ros_args += ("-p", p)
+    proc = nodes.start("lipm_walk_gen", "walk_generator", ros_args=ros_args)
+    assert ros.wait_for(lambda: len(targets) > 20, timeout=30.0), proc.output()
+    return targets, proc
+
+
+def _walk_for(ros, pub, seconds: float, **command) -> None:
+    """Publish a command at 20 Hz for ``seconds``, as teleop does."""
+    msg = StepCommand(walk=True, **command)
+    for _ in range(round(seconds * 20)):
+        pub.publish(msg)
+        ros.spin_for(0.05)
+
+
+def test_pattern_clock_stamps_are_exact_and_never_repeat(ros, nodes):
+    targets, _ = _start(ros, nodes)
+    ros.spin_for(2.0)
+    stamps = np.array([_stamp_ns(m) for m in targets.messages])
+    gaps = np.diff(stamps)
+    assert len(stamps) > 200
+    assert np.all(gaps > 0), "a stamp repeated or went back"
+    assert np.all(gaps % PERIOD_NS == 0), "stamps off the 5 ms pattern clock"
+    # A late timer skips samples (counted as deadline misses) but never shifts the grid.
+    assert np.mean(gaps == PERIOD_NS) > 0.8  # loose: CI machines are shared
+    # While standing it keeps publishing the standing target.
+    assert all(m.support == WalkTarget.SUPPORT_DOUBLE for m in targets.messages)
+    assert np.ptp(_com_x(targets.messages)) < 1e-9
+
+
+def test_step_command_makes_it_walk_forward_and_plan_footsteps(ros, nodes):
+    targets, proc = _start(ros, nodes)
+    steps = ros.subscribe(Footsteps, "footsteps")
+    pub = ros.publisher(StepCommand, "step_command")
+    assert ros.wait_for_subscriber(pub)
+    x0 = targets.messages[-1].com.x
+    _walk_for(ros, pub, 4.0, stride_x=0.2)
+    assert targets.messages[-1].com.x - x0 > 0.2, proc.output()
+    assert {m.support for m in targets.messages} >= {1, 2}, "never in single support"
+    planned = [f for m in steps.messages for f in m.planned]
+    assert planned and max(f.pose.position.x for f in planned) > 0.2
+
+
+def test_cmd_vel_is_velocity_times_step_period(ros, nodes):
+    targets, proc = _start(ros, nodes)
+    pub = ros.publisher(Twist, "cmd_vel")
+    assert ros.wait_for_subscriber(pub)
+    x0 = targets.messages[-1].com.x
+    msg = Twist()
+    msg.linear.x = -0.2  # backward: 0.16 m per 0.8 s step
+    for _ in range(80):
+        pub.publish(msg)
+        ros.spin_for(0.05)
+    assert targets.messages[-1].com.x - x0 < -0.15, proc.output()
+
+
+def test_no_command_for_command_timeout_brings_it_to_rest(ros, nodes):
+    targets, proc = _start(ros, nodes, "command_timeout:=0.3")
+    pub = ros.publisher(StepCommand, "step_command")
+    assert ros.wait_for_subscriber(pub)
+    _walk_for(ros, pub, 2.0, stride_x=0.15)
+    assert any(m.support != WalkTarget.SUPPORT_DOUBLE for m in targets.messages)
+
+    # Silence: the generator finishes its step, takes at most three footholds and stands.
+    def at_rest() -> bool:
+        last = targets.messages[-40:]
+        return all(m.support == WalkTarget.SUPPORT_DOUBLE for m in last) and all(
+            abs(m.com_velocity.x) < 1e-9 and abs(m.com_velocity.y) < 1e-9 for m in last
+        )
+
+    assert ros.wait_for(at_rest, timeout=8.0), proc.output()
+    assert "no command for 0.3 s" in proc.output()
+
+
+def test_non_finite_command_is_rejected_and_never_reaches_the_output(ros, nodes):
+    targets, proc = _start(ros, nodes)
+    pub = ros.publisher(StepCommand, "step_command")
+    assert ros.wait_for_subscriber(pub)
+    _walk_for(ros, pub, 1.5, stride_x=0.1)
+    for bad in (math.nan, math.inf):
+        _walk_for(ros, pub, 0.5, stride_x=bad, turn=bad)
+    _walk_for(ros, pub, 1.0, stride_x=0.1)
+    assert all(_finite(m) for m in targets.messages)
+    assert "rejected a non-finite command" in proc.output()
+
+
+def _set(ros, name: str, value: float):
+    from rclpy.parameter import Parameter
+    from rclpy.parameter_client import AsyncParameterClient
+
+    client = AsyncParameterClient(ros.node, "walk_generator")
+    assert client.wait_for_services(timeout_sec=10.0)
+    future = client.set_parameters([Parameter(name, value=value)])
+    assert ros.wait_for(future.done, timeout=10.0)
+    return future.result().results[0]
+
+
+def test_timing_change_is_refused_while_walking_and_taken_at_rest(ros, nodes):
+    targets, proc = _start(ros, nodes)
+    pub = ros.publisher(StepCommand, "step_command")
+    assert ros.wait_for_subscriber(pub)
+    _walk_for(ros, pub, 1.5, stride_x=0.1)
+    refused = _set(ros, "single_support_time", 0.5)
+    assert not refused.successful and "cannot change while walking" in refused.reason
+    assert _set(ros, "max_stride_x", 0.2).successful  # a command limit applies at once
+    invalid = _set(ros, "double_support_time", -1.0)
+    assert not invalid.successful and "double_support_time must be" in invalid.reason
+    pub.publish(StepCommand(walk=False))
+
+    def standing() -> bool:
+        return all(abs(m.com_velocity.x) < 1e-12 for m in targets.messages[-20:])
+
+    assert ros.wait_for(standing, timeout=10.0), proc.output()
+    x_rest = targets.messages[-1].com.x
+    assert _set(ros, "single_support_time", 0.5).successful
+    ros.spin_for(0.3)
+    # The new pattern starts where the robot stands: no jump.
+    assert abs(targets.messages[-1].com.x - x_rest) < 1e-9
+    assert all(_finite(m) for m in targets.messages)
+
+
+def _inside(point: tuple[float, float], ring: list[tuple[float, float]]) -> bool:
+    """Point in a closed convex ring (either orientation), boundary included."""
+    crosses = [
+        (bx - ax) * (point[1] - ay) - (by - ay) * (point[0] - ax)
+        for (ax, ay), (bx, by) in itertools.pairwise(ring)
+    ]
+    return all(c >= -1e-9 for c in crosses) or all(c <= 1e-9 for c in crosses)
+
+
+def test_markers_show_soles_support_polygon_and_the_zmp_inside_it(ros, nodes):
+    from visualization_msgs.msg import Marker, MarkerArray
+
+    markers = ros.subscribe(MarkerArray, "footstep_markers")
+    _targets, proc = _start(ros, nodes)
+    pub = ros.publisher(StepCommand, "step_command")
+    assert ros.wait_for_subscriber(pub)
+    _walk_for(ros, pub, 3.0, stride_x=0.2)
+    namespaces = {m.ns for array in markers.messages for m in array.markers}
+    assert {"placed", "planned", "support_polygon", "zmp", "com"} <= namespaces, namespaces
+    checked = 0
+    for array in markers.messages:
+        by_ns = {m.ns: m for m in array.markers if m.action == Marker.ADD}
+        if "support_polygon" in by_ns:
+            ring = [(q.x, q.y) for q in by_ns["support_polygon"].points]
+            zmp = by_ns["zmp"].pose.position
+            assert ring[0] == ring[-1] and len(ring) >= 5
+            assert _inside((zmp.x, zmp.y), ring), (zmp, ring)
+            checked += 1
+    assert checked > 40, proc.output()  # 20 Hz over the walk
