@@ -6,7 +6,8 @@
   Python modules still come from ``src/``.
 - Tiers: every test module is marked ``unit`` (no ROS graph, no simulator; ``make test-unit``),
   ``ros`` (starts nodes or talks through DDS) and/or ``sim`` (runs the MuJoCo simulation);
-  a test without a tier, or ``unit`` with another, is a collection error.
+  a test without a tier, or ``unit`` with another, is a collection error. launch_testing's
+  tests are ``ros``.
 - Hypothesis: the ``ci`` profile (``HYPOTHESIS_PROFILE=ci``, as ``.ci/run`` sets it) is
   derandomised, so CI runs the same examples every time.
 - ROS: one DDS domain per test run (1..101, from the PID), discovery on this machine only, set
@@ -51,8 +52,11 @@ settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "dev"))
 TIERS = ("unit", "ros", "sim")
 
 
+@pytest.hookimpl(tryfirst=True)  # before -m selects by these marks
 def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
     for item in items:
+        if type(item).__name__ == "LaunchTestItem":  # launch_testing's: starts ROS processes
+            item.add_marker(pytest.mark.ros)
         tiers = {m.name for m in item.iter_markers() if m.name in TIERS}
         if not tiers or ("unit" in tiers and len(tiers) > 1):
             raise pytest.UsageError(

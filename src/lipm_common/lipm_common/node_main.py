@@ -34,7 +34,9 @@ from lipm_common.ros_params import ParameterError
 
 class StopSignals:
     """Python-level SIGINT/SIGTERM handlers (rclpy's own chain to them) that remember a stop
-    was asked; SIGINT still raises KeyboardInterrupt, as Python's default handler does."""
+    was asked. The first SIGINT raises KeyboardInterrupt, as Python's default handler does;
+    later ones only count: Ctrl-C under ``ros2 launch`` reaches a node twice (from the terminal
+    and forwarded by launch), and the second must not cut its clean-up short."""
 
     def __init__(self) -> None:
         self.received: list[int] = []
@@ -43,7 +45,7 @@ class StopSignals:
 
     def _note(self, signum: int, _frame: FrameType | None) -> None:
         self.received.append(signum)
-        if signum == signal.SIGINT:
+        if signum == signal.SIGINT and self.received.count(signal.SIGINT) == 1:
             raise KeyboardInterrupt
 
 
