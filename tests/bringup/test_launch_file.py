@@ -9,6 +9,7 @@ where ROS 2's launch is not installed.
 from __future__ import annotations
 
 import importlib.util
+import itertools
 from pathlib import Path
 from typing import Any
 
@@ -62,7 +63,7 @@ def _started(arguments: dict[str, str]) -> dict[str, tuple[list[str], dict[str, 
         cmd = [perform_substitutions(context, normalize_to_list_of_substitutions(part))
                for part in node.cmd]
         files, params, remaps = [], {}, []
-        for flag, value in zip(cmd, cmd[1:], strict=False):
+        for flag, value in itertools.pairwise(cmd):
             if flag == "--params-file":
                 doc = yaml.safe_load(Path(value).read_text())
                 if "/**" in doc:  # a file launch made of the node's name: value pairs
