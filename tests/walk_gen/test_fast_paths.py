@@ -1,4 +1,4 @@
-"""The plain-float and closed-form shortcuts of the real-time path agree with their references."""
+"""The fast paths of the real-time path agree with the plain definitions they replace."""
 
 from __future__ import annotations
 
@@ -28,25 +28,14 @@ relative_yaws = st.sampled_from([0.0, 0.5 * math.pi, -0.5 * math.pi, math.pi]) |
 )
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=300)
 @given(st.floats(-0.45, 0.45), st.floats(-0.45, 0.45), st.floats(-3.2, 3.2), relative_yaws)
-def test_rectangle_gap_is_the_distance_and_its_gradient(
-    x: float, y: float, yaw_b: float, relative: float
-) -> None:
+def test_rectangle_gap_is_the_distance(x: float, y: float, yaw_b: float, relative: float) -> None:
     yaw_a = yaw_b + relative
-    gap, nx, ny = rectangle_gap(x, y, yaw_a, 0.0, 0.0, yaw_b, L, W)
+    gap = rectangle_gap(x, y, yaw_a, 0.0, 0.0, yaw_b, L, W)
     exact = rectangle_distance(np.array([x, y]), np.array(yaw_a), np.zeros(2), np.array(yaw_b),
                                L, W)
     assert gap == pytest.approx(float(exact), abs=1e-12)
-    if gap == 0.0:
-        assert (nx, ny) == (0.0, 0.0)
-        return
-    assert math.hypot(nx, ny) == pytest.approx(1.0)
-    # n is a (sub)gradient of the distance under translation of A: a step along n moves the
-    # distance by the step, a step across it by no more than second order.
-    h = 1e-6 * max(gap, 1e-3)
-    ahead = rectangle_gap(x + h * nx, y + h * ny, yaw_a, 0.0, 0.0, yaw_b, L, W)[0]
-    assert ahead - gap == pytest.approx(h, rel=1e-3, abs=1e-12)
 
 
 @settings(max_examples=40, deadline=None)

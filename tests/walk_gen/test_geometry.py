@@ -151,17 +151,18 @@ def test_plane_lifts_and_tilts() -> None:
     )
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=60)
 @given(st.floats(-0.5, 0.5), st.floats(-0.5, 0.5), st.floats(-3.0, 3.0), st.floats(-3.0, 3.0))
-def test_separation_lower_bound_never_exceeds_the_distance(
+def test_separation_lower_bound_never_exceeds_the_distance_and_sees_overlap(
     x: float, y: float, yaw_a: float, yaw_b: float
 ) -> None:
-    xy = np.array([x, y])
-    exact = rectangle_distance(xy, np.array(yaw_a), np.zeros(2), np.array(yaw_b), L, W)
-    bound = separation_lower_bound(xy, np.array(yaw_a), np.zeros(2), yaw_b, L, W)
+    exact = float(rectangle_distance(np.array([x, y]), np.array(yaw_a), np.zeros(2),
+                                     np.array(yaw_b), L, W))
+    bound = separation_lower_bound(x, y, yaw_a, 0.0, 0.0, yaw_b, L, W)
     assert bound <= exact + 1e-12
+    assert (bound > 0.0) == (exact > 0.0)  # no separating edge axis: they overlap
 
 
 def test_separation_lower_bound_is_exact_side_by_side() -> None:
-    bound = separation_lower_bound(np.array([0.03, 0.17]), np.array(0.0), np.zeros(2), 0.0, L, W)
+    bound = separation_lower_bound(0.03, 0.17, 0.0, 0.0, 0.0, 0.0, L, W)
     assert bound == pytest.approx(0.17 - W)

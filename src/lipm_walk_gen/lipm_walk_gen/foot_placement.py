@@ -59,16 +59,6 @@ class StepTiming:
         return math.sinh(self.single_support / self.t_c)
 
     @cached_property
-    def step_matrix(self) -> tuple[float, float, float, float]:
-        """P = A D, row-major: double support (eq. 18) then single support (eq. 16), one axis.
-
-        On (x, v) of one axis, D = [[1, T_dbl], [0, 1]] and A = [[C, T_c S], [S / T_c, C]];
-        ``step_map``'s M is P on both axes followed by the change of frame (``_rotation4``).
-        """
-        c, s, t_c, t_dbl = self.c, self.s, self.t_c, self.double_support
-        return c, c * t_dbl + t_c * s, s / t_c, (s / t_c) * t_dbl + c
-
-    @cached_property
     def double_support_map(self) -> np.ndarray:
         """(x, y, vx, vy) -> the same after the constant-velocity double support (eq. 18)."""
         ds = np.eye(4)
@@ -151,40 +141,18 @@ def periodic_end_states(
     Returns (s_a, s_b): the end-of-single-support states on the foothold that step a places
     and on the one step b places. s_b = M_b s_a + c_b and s_a = M_a s_b + c_a, hence
     (I - M_a M_b) s_a = M_a c_b + c_a. The two-step map is hyperbolic, so I - M_a M_b is
-    invertible.
-
-    Evaluated in closed form: with positions and velocities as complex numbers (p = x + i y,
-    w = vx + i vy), the change of frame is a factor e^(-i dyaw) on both and eq. 16 / 18 act on
-    (p, w) with real 2 x 2 matrices, so M = e^(-i dyaw) P with P = ``StepTiming.step_matrix``
-    and c = e^(-i dyaw) A (-(dx + i dy), 0). I - M_a M_b = I - e^(-i (dyaw_a + dyaw_b)) P^2 is a
-    complex 2 x 2 system, solved by elimination with pivoting (the same fixed point as
-    ``step_map``'s 4 x 4 form, without the per-call matrix set-up).
+    invertible. Solved once per command.
     """
-    p00, p01, p10, p11 = timing.step_matrix
-    big_c, s_tc = timing.c, timing.s / timing.t_c
-    rot_a = complex(math.cos(step_a[2]), -math.sin(step_a[2]))
-    rot_b = complex(math.cos(step_b[2]), -math.sin(step_b[2]))
-    d_a, d_b = complex(step_a[0], step_a[1]), complex(step_b[0], step_b[1])
-    # c = e^(-i dyaw) A (-d, 0) = e^(-i dyaw) (-C d, -(S / T_c) d).
-    cp_a, cw_a = -rot_a * big_c * d_a, -rot_a * s_tc * d_a
-    cp_b, cw_b = -rot_b * big_c * d_b, -rot_b * s_tc * d_b
-    # rhs = M_a c_b + c_a.
-    rp = rot_a * (p00 * cp_b + p01 * cw_b) + cp_a
-    rw = rot_a * (p10 * cp_b + p11 * cw_b) + cw_a
-    # Q = P^2; K = I - rho Q.
-    q00, q01 = p00 * p00 + p01 * p10, p00 * p01 + p01 * p11
-    q10, q11 = p10 * p00 + p11 * p10, p10 * p01 + p11 * p11
-    rho = rot_a * rot_b
-    k00, k01, k10, k11 = 1.0 - rho * q00, -rho * q01, -rho * q10, 1.0 - rho * q11
-    if abs(k10) > abs(k00):  # Gaussian elimination with partial pivoting (backward stable)
-        k00, k01, rp, k10, k11, rw = k10, k11, rw, k00, k01, rp
-    f = k10 / k00
-    wa = (rw - f * rp) / (k11 - f * k01)
-    pa = (rp - k01 * wa) / k00
-    # s_b = M_b s_a + c_b.
-    pb = rot_b * (p00 * pa + p01 * wa) + cp_b
-    wb = rot_b * (p10 * pa + p11 * wa) + cw_b
-    return (pa.real, pa.imag, wa.real, wa.imag), (pb.real, pb.imag, wb.real, wb.imag)
+    m_a, c_a = step_map(step_a, timing)
+    m_b, c_b = step_map(step_b, timing)
+    s_a = np.linalg.solve(np.eye(4) - m_a @ m_b, m_a @ c_b + c_a)
+    s_b = m_b @ s_a + c_b
+    return _state(s_a), _state(s_b)
+
+
+def _state(s: np.ndarray) -> State:
+    x, y, vx, vy = s.tolist()
+    return x, y, vx, vy
 
 
 def foothold(

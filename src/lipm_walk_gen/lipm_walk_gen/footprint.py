@@ -1,8 +1,9 @@
 """Sole rectangles seen from above: corners, support polygons, rectangle-to-rectangle distance.
 
 A sole is a foot_length x foot_width rectangle centred on the ankle's ground projection and
-turned by the foot's yaw (Talos: the 0.21 x 0.13 m sole box sits under the ankle). Functions
-are vectorised over leading array axes because the tests check every 200 Hz sample at once.
+turned by the foot's yaw (Talos: the sole box sits under the ankle). The array functions are
+vectorised over leading axes, for the checks of every sample of a walk; ``rectangle_gap``,
+``separation_lower_bound`` and ``lateral_clearance`` work on plain floats, for the 200 Hz path.
 """
 
 from __future__ import annotations
@@ -63,85 +64,44 @@ def rectangle_distance(
 def rectangle_gap(
     x_a: float, y_a: float, yaw_a: float, x_b: float, y_b: float, yaw_b: float, length: float,
     width: float,
-) -> tuple[float, float, float]:
-    """``rectangle_distance`` of one pair on plain floats, and the direction it is measured in.
+) -> float:
+    """``rectangle_distance`` of one pair, on plain floats: the swing detour's per-point check,
+    where numpy's per-call cost dominates. Exact replacement of ``rectangle_distance``, proven
+    by test_rectangle_gap_is_the_distance.
 
-    Returns (distance, n_x, n_y): n is the unit vector from the nearest point of B to the
-    nearest point of A, i.e. the gradient of the distance when A translates ((0, 0) where they
-    overlap). Overlap is decided on the four edge axes (separating-axis theorem, as
-    ``_separated``); disjoint convex polygons are nearest at a vertex of one of them, so the
-    distance is the smallest distance from a corner of either sole to the other, filled,
-    rectangle: in that rectangle's frame max(|u| - L/2, 0) and max(|v| - W/2, 0) are the offsets
-    from it. The widest edge-axis gap is a lower bound of the distance; it is the distance when
-    the corner reaching furthest across that axis lies within the length of the edge (then
-    only that corner is computed). The swing detour's inner loop calls this, where numpy's
-    per-call cost dominates.
+    Two rectangles overlap exactly when none of their four edge axes separates them
+    (``separation_lower_bound`` <= 0). Disjoint convex polygons are nearest at a corner of one
+    of them, so the distance is the smallest distance from a corner of either sole to the other,
+    filled, rectangle.
     """
+    if separation_lower_bound(x_a, y_a, yaw_a, x_b, y_b, yaw_b, length, width) <= 0.0:
+        return 0.0
     hl, hw = 0.5 * length, 0.5 * width
-    rel = yaw_a - yaw_b
-    cr, sr = math.cos(rel), math.sin(rel)
-    acr, asr = abs(cr), abs(sr)
-    cb, sb = math.cos(yaw_b), math.sin(yaw_b)
-    dx, dy = x_a - x_b, y_a - y_b
-    # A's centre in B's frame (u, v); B's centre in A's frame is -(ua, va).
-    u, v = cb * dx + sb * dy, cb * dy - sb * dx
-    ua, va = cr * u + sr * v, cr * v - sr * u
-    along = hl * (1.0 + acr) + hw * asr
-    across = hl * asr + hw * (1.0 + acr)
-    gaps = (abs(u) - along, abs(v) - across, abs(ua) - along, abs(va) - across)
-    best = max(gaps)
-    if best <= 0.0:
-        return 0.0, 0.0, 0.0
-    # Corners of A in B's frame: (u, v) + R(rel)(+-hl, +-hw); corners of B in A's frame:
-    # -(ua, va) + R(-rel)(+-hl, +-hw). Each against the +-hl x +-hw rectangle.
-    axis = gaps.index(best)
-    from_b = axis < 2
-    cu, cv, k_s = (u, v, sr) if from_b else (-ua, -va, -sr)
-    # Half-axes of the sole with the corners: (cr hl, k_s hl), (-k_s hw, cr hw); signs of
-    # k_s and cr pick the corner nearest across the gap's axis.
-    s_k, s_c = math.copysign(1.0, k_s), math.copysign(1.0, cr)
-    if axis % 2:  # across the edge: that corner's position along it
-        side = math.copysign(1.0, cv)
-        contact = abs(cu - side * (s_k * cr * hl - s_c * k_s * hw)) <= hl
-        best_u, best_v = 0.0, side * best
-    else:  # along: its position across
-        side = math.copysign(1.0, cu)
-        contact = abs(cv - side * (s_c * k_s * hl - s_k * cr * hw)) <= hw
-        best_u, best_v = side * best, 0.0
-    if not contact:
-        best, best_u, best_v, from_b = _nearest_corner(u, v, ua, va, cr, sr, hl, hw)
-    # (best_u, best_v): from the nearest point of the rectangle to the corner, in its frame.
-    if from_b:  # a corner of A off B: B -> A, rotate by yaw_b
-        return best, (cb * best_u - sb * best_v) / best, (sb * best_u + cb * best_v) / best
-    ca, sa = math.cos(yaw_a), math.sin(yaw_a)  # a corner of B off A: A -> B, reversed
-    return best, -(ca * best_u - sa * best_v) / best, -(sa * best_u + ca * best_v) / best
+    return min(_nearest_corner(x_a, y_a, yaw_a, x_b, y_b, yaw_b, hl, hw),
+               _nearest_corner(x_b, y_b, yaw_b, x_a, y_a, yaw_a, hl, hw))
 
 
 def _nearest_corner(
-    u: float, v: float, ua: float, va: float, cr: float, sr: float, hl: float, hw: float
-) -> tuple[float, float, float, bool]:
-    """(distance, offset u, offset v, True if a corner of A) of the corner of either sole
-    nearest the other (``rectangle_gap``'s frames), every corner computed."""
-    best, best_u, best_v, from_b = math.inf, 0.0, 0.0, True
-    for cu, cv, k_s, in_b in ((u, v, sr, True), (-ua, -va, -sr, False)):
-        ax, ay, bx, by = cr * hl, k_s * hl, -k_s * hw, cr * hw
-        for pu, pv in (
-            (cu + ax + bx, cv + ay + by), (cu + ax - bx, cv + ay - by),
-            (cu - ax + bx, cv - ay + by), (cu - ax - bx, cv - ay - by),
-        ):
-            ou, ov = abs(pu) - hl, abs(pv) - hw
-            if ou > 0.0:
-                if ov > 0.0:
-                    d = math.hypot(ou, ov)
-                else:
-                    d, ov = ou, 0.0
-            elif ov > 0.0:
-                d, ou = ov, 0.0
-            else:
-                continue
-            if d < best:
-                best, best_u, best_v, from_b = d, math.copysign(ou, pu), math.copysign(ov, pv), in_b
-    return best, best_u, best_v, from_b
+    x: float, y: float, yaw: float, x_to: float, y_to: float, yaw_to: float, hl: float, hw: float
+) -> float:
+    """The smallest distance from a corner of the sole at (x, y, yaw) to the filled sole at
+    (x_to, y_to, yaw_to), both of half-sides hl, hw.
+
+    In the second sole's frame the corners are the first's centre (u, v) plus R(yaw - yaw_to)
+    applied to (+-hl, +-hw); a corner at (cu, cv) is max(|cu| - hl, 0) and max(|cv| - hw, 0)
+    beyond the sides of the box.
+    """
+    c, s = math.cos(yaw_to), math.sin(yaw_to)
+    dx, dy = x - x_to, y - y_to
+    u, v = c * dx + s * dy, c * dy - s * dx
+    cr, sr = math.cos(yaw - yaw_to), math.sin(yaw - yaw_to)
+    lu, lv = cr * hl, sr * hl  # the half-length axis of the first sole
+    wu, wv = -sr * hw, cr * hw  # its half-width axis
+    nearest = math.inf
+    for cu, cv in ((u + lu + wu, v + lv + wv), (u + lu - wu, v + lv - wv),
+                   (u - lu + wu, v - lv + wv), (u - lu - wu, v - lv - wv)):
+        nearest = min(nearest, math.hypot(max(abs(cu) - hl, 0.0), max(abs(cv) - hw, 0.0)))
+    return nearest
 
 
 def convex_hull(points: np.ndarray) -> np.ndarray:
@@ -196,30 +156,40 @@ def lateral_clearance(relative_yaw: float, length: float, width: float, separati
 
 
 def separation_lower_bound(
-    xy_a: np.ndarray, yaw_a: np.ndarray, xy_b: np.ndarray, yaw_b: float, length: float,
+    x_a: float, y_a: float, yaw_a: float, x_b: float, y_b: float, yaw_b: float, length: float,
     width: float,
-) -> np.ndarray:
-    """A cheap lower bound of ``rectangle_distance``: the widest gap along the four edge axes.
+) -> float:
+    """The widest gap between two soles along the four edge axes (plain floats).
 
     Projected on an axis at angle alpha, a rectangle at yaw phi covers its centre's projection
-    +- (L/2)|cos(phi - alpha)| + (W/2)|sin(phi - alpha)|; any axis with a gap g between the two
-    intervals is a separating slab of width g, so the distance is at least g. On the edge axes
-    of either sole the two half-extents add up to the same two sums of |cos|, |sin| of the
-    relative yaw.
+    +- (L/2)|cos(phi - alpha)| + (W/2)|sin(phi - alpha)|; an axis with a gap g between the two
+    intervals is a separating slab of width g, so the distance is at least g. No edge axis with
+    a positive gap: the soles overlap (separating-axis theorem).
     """
-    d = np.asarray(xy_a, dtype=float) - np.asarray(xy_b, dtype=float)
-    yaw_a = np.asarray(yaw_a, dtype=float)
+    c, s = math.cos(yaw_b), math.sin(yaw_b)
+    dx, dy = x_a - x_b, y_a - y_b
     rel = yaw_a - yaw_b
-    cd, sd = np.abs(np.cos(rel)), np.abs(np.sin(rel))
-    along = 0.5 * (length * (1.0 + cd) + width * sd)
-    across = 0.5 * (length * sd + width * (1.0 + cd))
-    ca, sa = np.cos(yaw_a), np.sin(yaw_a)
-    cb, sb = math.cos(yaw_b), math.sin(yaw_b)
-    dx, dy = d[..., 0], d[..., 1]
-    gaps = (
-        np.abs(dx * ca + dy * sa) - along,
-        np.abs(dy * ca - dx * sa) - across,
-        np.abs(dx * cb + dy * sb) - along,
-        np.abs(dy * cb - dx * sb) - across,
+    return relative_separation_bound(
+        c * dx + s * dy, c * dy - s * dx, math.cos(rel), math.sin(rel), length, width
     )
-    return np.maximum(np.maximum(gaps[0], gaps[1]), np.maximum(gaps[2], gaps[3]))
+
+
+def relative_separation_bound(
+    u: float, v: float, cos_rel: float, sin_rel: float, length: float, width: float
+) -> float:
+    """``separation_lower_bound`` with sole A at (u, v) in sole B's frame, turned by an angle of
+    cosine ``cos_rel`` and sine ``sin_rel`` from it.
+
+    On the edge axes of either sole the two half-extents add up to the same two sums of
+    |cos|, |sin| of the relative yaw; the centre offset projects on B's axes as (u, v) and on
+    A's as (cos u + sin v, cos v - sin u).
+    """
+    ac, as_ = abs(cos_rel), abs(sin_rel)
+    along = 0.5 * (length * (1.0 + ac) + width * as_)
+    across = 0.5 * (length * as_ + width * (1.0 + ac))
+    return max(
+        abs(u) - along,
+        abs(v) - across,
+        abs(cos_rel * u + sin_rel * v) - along,
+        abs(cos_rel * v - sin_rel * u) - across,
+    )

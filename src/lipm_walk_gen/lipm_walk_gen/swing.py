@@ -1,4 +1,4 @@
-"""Swing foot trajectory: lift-off to touch-down in one single support phase (issue item 6).
+"""Swing foot trajectory: lift-off to touch-down in one single support phase.
 
 With tau = (t - t0) / T_s in [0, 1]:
 - horizontal position and yaw follow the quintic s(tau) = 10 tau^3 - 15 tau^4 + 6 tau^5, whose
@@ -22,7 +22,11 @@ from functools import lru_cache
 
 import numpy as np
 
-from lipm_walk_gen.footprint import lateral_clearance, rectangle_gap
+from lipm_walk_gen.footprint import (
+    lateral_clearance,
+    rectangle_gap,
+    relative_separation_bound,
+)
 from lipm_walk_gen.rotation import wrap_angle
 
 Pose2 = tuple[float, float, float]
@@ -107,120 +111,86 @@ class SwingTrajectory:
     def _fit_detour(self, support: Pose2, foot: tuple[float, float, float]) -> None:
         """Grow the detour until every inner check point keeps the separation.
 
-        Each round grows the detour by max(deficit / bump) over the inner check points (deficit
-        = separation + margin - distance), at most four rounds. The exact distance is computed
-        only where it can decide that maximum: ``active`` keeps, per point not yet known to
-        stay clear, a lower bound of its distance, affine in the detour growth (value, slope;
-        with the point's bump and separation + margin).
-        At first it is the cheap separating-axis bound: the gap |p| - e along the best axis,
-        whose projection p changes by db bump (axis . outward), so |p| >= sign(p) p gives the
-        slope. Once a point's distance is computed, the distance to a convex set being convex
-        along a translation, its tangent (slope bump n.outward, n the direction of the
-        distance) bounds it for every later growth. A point's deficit is at most separation +
-        margin - value: points are taken by that upper bound, largest first, until it cannot
-        beat the largest exact ratio of the round; a point whose bound clears with a slope
-        >= 0 stays clear.
+        The definition: at most four rounds; each grows the detour by the largest deficit / bump
+        over the inner check points, the deficit being separation + margin - the distance from
+        the swing sole to the support sole there. Computed with as few distances as decide that
+        largest deficit: nothing when the whole straight path is clear alongside the support
+        sole (``_clear_alongside``, the usual step); else, each round, a point's deficit is at
+        most need - its separating-axis bound (``relative_separation_bound``, no trigonometry
+        in the support sole's frame), so the points are taken by that bound, largest first,
+        and their distances computed (``rectangle_gap``) until the bound cannot beat the
+        largest deficit found. Exact replacement of the four rounds over every distance, proven
+        by test_swing_detour_is_the_four_round_fit_over_every_check_point.
         """
         length, width, separation = foot
-        active = self._clearance_bound(support, length, width, separation)
-        if active is None:
+        if self._clear_alongside(support, length, width, separation):
             return
-        sx, sy, syaw = support
-        ox, oy = self._outward
+        points = self._points_alongside(support, separation, length, width)
         for _ in range(4):
-            candidates = sorted(
-                (((need - low) / bump, k)
-                 for k, (low, _, bump, need) in active.items() if low < need),
-                reverse=True,
-            )
+            # Clear across the support sole's side by a margin, a point stays clear: the
+            # detour moves it further out.
+            points = [p for p in points if p[3] + self._detour * p[0] - p[7] < p[1]]
+            candidates = []
+            for bump, need, u, v, psi, c, s, _ in points:
+                v += self._detour * bump
+                bound = relative_separation_bound(u, v, c, s, length, width)
+                if bound < need:
+                    candidates.append(((need - bound) / bump, u, v, psi, bump, need))
             grow = 0.0
-            for most, k in candidates:
+            for most, u, v, psi, bump, need in sorted(candidates, reverse=True):
                 if most <= grow:
                     break
-                _, _, bump, need = active[k]
-                px, py, pyaw = self._path(_INNER_FLOATS[k][0], bump)
-                gap, nx, ny = rectangle_gap(px, py, pyaw, sx, sy, syaw, length, width)
-                active[k] = (gap, bump * (nx * ox + ny * oy), bump, need)
-                deficit = need - gap
-                if deficit > 0.0 and deficit / bump > grow:
-                    grow = deficit / bump
+                gap = rectangle_gap(u, v, psi, 0.0, 0.0, 0.0, length, width)
+                grow = max(grow, (need - gap) / bump)
             if grow == 0.0:
                 return
             self._detour += grow
-            active = {
-                k: (moved, rate, bump, need) for k, (low, rate, bump, need) in active.items()
-                if (moved := low + grow * rate) < need or rate < 0.0
-            }
 
-    def _clearance_bound(
+    def _points_alongside(
+        self, support: Pose2, separation: float, length: float, width: float
+    ) -> list[tuple[float, float, float, float, float, float, float, float]]:
+        """(bump, separation + margin, u, v, psi, cos psi, sin psi, lateral reach) of each inner
+        check point of the straight path, in the support sole's frame mirrored so that the
+        detour is +v; the lateral reach (L/2)|sin psi| + (W/2)(1 + |cos psi|) is how far beyond
+        v the two soles extend toward each other across the support sole's side."""
+        c, s = math.cos(support[2]), math.sin(support[2])
+        side = self._outward[0] * -s + self._outward[1] * c  # +1 left swing foot, -1 right
+        points = []
+        for blend, bump, need in _checks(separation):
+            x, y, yaw = self._path(blend, 0.0)
+            dx, dy = x - support[0], y - support[1]
+            psi = side * (yaw - support[2])
+            cp, sp = math.cos(psi), math.sin(psi)
+            reach = 0.5 * (length * abs(sp) + width * (1.0 + abs(cp)))
+            points.append((bump, need, c * dx + s * dy, side * (c * dy - s * dx), psi, cp, sp,
+                           reach))
+        return points
+
+    def _clear_alongside(
         self, support: Pose2, length: float, width: float, separation: float
-    ) -> dict[int, tuple[float, float, float, float]] | None:
-        """None if the straight path keeps every inner check point clear, else the cheap bound.
+    ) -> bool:
+        """Whether the straight path keeps every inner check point clear, judged on the support
+        sole's lateral axis alone.
 
-        Works in the support foot's frame, mirrored for a right swing foot so that outward is
-        +y, where the path without detour is affine in the blend value s: centre (u, v) =
-        (u0, v0) + s (u1 - u0, v1 - v0) and relative yaw psi0 + s dyaw. Cheapest first:
-        1. closed form on the support sole's lateral axis: the sole's lateral reach
-           (L/2)|sin psi| + (W/2)|cos psi| (``lateral_clearance``) grows with |psi| up to
-           atan(L / W), so on the swing's psi range it is largest at an end; the offset is
-           affine in s, smallest at the first or last inner point; the margin is at most
-           1 x DETOUR_MARGIN;
-        2. the same axis at each inner point (first without trigonometry, (L/2)|psi| + W
-           bounding the reach): the gap v - across grows by the full bump per unit of detour,
-           so a point it clears stays clear;
-        3. at a point it does not clear, ``separation_lower_bound`` (the four edge axes; same
-           bound, computed in this frame).
-        Returns the points not known to stay clear as {k: (value, slope, bump, separation +
-        margin)}: that bound and, as a lower bound of its growth per unit of detour, sign(p)
-        bump (axis . outward) of its best axis, p the projection on it (the outward axis is
-        this frame's +y: the dot products are exact); None if every bound clears. Plain
-        floats: on 39 points numpy's per-call cost, high when its code is not in cache,
-        outweighs the loop.
+        In the support foot's frame, mirrored for a right swing foot so that outward is +y, the
+        straight path's centre is (u0, v0) + s (u1 - u0, v1 - v0) and its relative yaw psi0 +
+        s dyaw at blend value s. A sole turned by psi reaches (L/2)|sin psi| + (W/2)|cos psi|
+        to the side (``lateral_clearance``), which grows with |psi| up to atan(L / W): on the
+        swing's psi range it is largest at an end. The lateral offset is affine in s, so
+        smallest at the first or last inner point; the margin is at most DETOUR_MARGIN.
         """
         c, s = math.cos(support[2]), math.sin(support[2])
         side = self._outward[0] * -s + self._outward[1] * c  # +1 left swing foot, -1 right
         rx0, ry0 = self.start[0] - support[0], self.start[1] - support[1]
         rx1, ry1 = self.end[0] - support[0], self.end[1] - support[1]
-        u0, v0 = c * rx0 + s * ry0, side * (c * ry0 - s * rx0)
-        u1, v1 = c * rx1 + s * ry1, side * (c * ry1 - s * rx1)
-        psi0, dyaw = side * (self.start[2] - support[2]), side * self._dyaw
-        psi1 = psi0 + dyaw
-        hl, hw = 0.5 * length, 0.5 * width
-        du, dv = u1 - u0, v1 - v0
-        if max(abs(psi0), abs(psi1)) <= math.atan2(hl, hw):
-            least = max(
-                lateral_clearance(psi0, length, width, separation),
-                lateral_clearance(psi1, length, width, separation),
-            )
-            if min(v0 + _INNER_S_FIRST * dv, v0 + _INNER_S_LAST * dv) >= least + DETOUR_MARGIN:
-                return None
-        active: dict[int, tuple[float, float, float, float]] = {}
-        short = False
-        for k, (s_k, bump, need) in enumerate(_checks(separation)):
-            psi, v = psi0 + s_k * dyaw, v0 + s_k * dv
-            if v - hl * abs(psi) - width >= need:  # |sin psi| <= |psi|, |cos psi| <= 1
-                continue
-            cp, sp = math.cos(psi), math.sin(psi)
-            acp, asp = abs(cp), abs(sp)
-            across = hl * asp + hw * (1.0 + acp)
-            if v - across >= need:
-                continue
-            u = u0 + s_k * du
-            along = hl * (1.0 + acp) + hw * asp
-            p0, p1 = cp * u + sp * v, cp * v - sp * u
-            # The swing sole's axes, then the support's; rate: (axis . outward) sign(p).
-            g0, g1, g2 = abs(p0) - along, abs(p1) - across, abs(u) - along
-            low = max(g0, g1, g2, abs(v) - across)
-            if low == g0:
-                rate = sp if p0 >= 0.0 else -sp
-            elif low == g1:
-                rate = cp if p1 >= 0.0 else -cp
-            else:
-                rate = 0.0 if low == g2 else math.copysign(1.0, v)
-            if low < need or rate < 0.0:
-                active[k] = (low, bump * rate, bump, need)
-                short = short or low < need
-        return active if short else None
+        v0, v1 = side * (c * ry0 - s * rx0), side * (c * ry1 - s * rx1)
+        psi0 = side * (self.start[2] - support[2])
+        psi1 = psi0 + side * self._dyaw
+        if max(abs(psi0), abs(psi1)) > math.atan2(length, width):
+            return False
+        least = max(lateral_clearance(psi, length, width, separation) for psi in (psi0, psi1))
+        nearest = min(v0 + _INNER_S_FIRST * (v1 - v0), v0 + _INNER_S_LAST * (v1 - v0))
+        return nearest >= least + DETOUR_MARGIN
 
     @property
     def detour(self) -> float:
