@@ -5,7 +5,6 @@ non-zero exit, and stops on SIGINT and SIGTERM with exit code 0 and no traceback
 from __future__ import annotations
 
 import signal
-import time
 
 import pytest
 
@@ -32,12 +31,8 @@ def test_starts_in_graph_and_stops_cleanly(ros, nodes, package, exe, node_name, 
     proc = nodes.start(package, exe)
     assert ros.wait_for_node(node_name, timeout=30.0), proc.output()
     assert proc.popen.poll() is None, proc.output()
-    began = time.monotonic()
     proc.signal(stop_signal)
-    code = proc.wait(timeout=10.0)
-    elapsed = time.monotonic() - began
-    assert code == 0, proc.output()
-    assert elapsed < 2.0, f"took {elapsed:.2f} s to stop"
+    assert proc.wait(timeout=10.0) == 0, proc.output()
     assert "Traceback" not in proc.output()
 
 

@@ -1,4 +1,4 @@
-"""Core tests of issue 7: the MuJoCo model agrees with the stabilizer's Pinocchio model, the
+"""The simulator core: the MuJoCo model agrees with the stabilizer's Pinocchio model, the
 sensors read out in the stabilizer's conventions, the servo interpolates, and the closed loop
 walks (4 steps, must not fall)."""
 

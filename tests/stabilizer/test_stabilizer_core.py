@@ -1,4 +1,4 @@
-"""Core tests of issue 4: IK consistency, limits, feed-forward torques, feedback loops."""
+"""The stabilizer core: IK consistency, limits, feed-forward torques, feedback loops."""
 
 from __future__ import annotations
 

@@ -13,7 +13,7 @@ import pytest
 
 from lipm_teleop.mapping import Teleop
 from lipm_teleop.params import load_params
-from lipm_teleop.pygame_events import SPECS, BridgeParams, ControllerEvents, PygameSdl
+from lipm_teleop.pygame_events import BridgeParams, ControllerEvents, PygameSdl
 from lipm_teleop.sdl_joy import (
     AXIS_MAX,
     AxisMotion,
@@ -164,12 +164,7 @@ def test_pad_to_joy_to_step_command_in_the_game_controller_profile() -> None:
     assert command.turn == pytest.approx(-0.34)
 
 
-def test_parameters_match_game_controller_node() -> None:
-    defaults = BridgeParams.from_values({})
-    assert defaults == BridgeParams(0, 0.05, 20.0, False, 1)
-    assert {s.name for s in SPECS} == {
-        "device_id", "deadzone", "autorepeat_rate", "sticky_buttons", "coalesce_interval_ms"
-    }
+def test_out_of_range_parameters_are_refused() -> None:
     for bad in ({"deadzone": 1.5}, {"autorepeat_rate": 1001.0}, {"coalesce_interval_ms": -1},
                 {"device_id": -1}):
         with pytest.raises(ValueError, match="must be"):

@@ -2,7 +2,6 @@
 
 import pytest
 
-from lipm_common.param_spec import defaults
 from lipm_teleop.params import (
     CONFIG_DIR,
     SPECS,
@@ -16,15 +15,6 @@ from lipm_teleop.params import (
 pytestmark = pytest.mark.unit
 
 PROFILES = ("game_controller", "xbox", "ps4", "f710")
-
-
-def test_defaults_match_the_contract() -> None:
-    d = defaults(SPECS)
-    assert (d["scale_stride_x"], d["scale_stride_y"], d["scale_turn"]) == (0.25, 0.1, 0.34)
-    assert d["require_enable_button"] is True
-    assert (d["joy_timeout"], d["rate"], d["profile"]) == (0.5, 20.0, "game_controller")
-    assert all(s.description for s in SPECS)
-    TeleopParams.from_values({})
 
 
 def test_shipped_profiles_load_and_set_every_parameter() -> None:

@@ -12,7 +12,6 @@ from scipy.optimize import minimize_scalar
 
 from lipm_walk_gen.foot_placement import (
     StepTiming,
-    double_support_travel,
     foothold_offset,
     periodic_end_states,
     periodic_lateral,
@@ -70,7 +69,7 @@ def _error_gain(place: object) -> float:
 
 
 def test_erratum_error_gains() -> None:
-    """math-notes: Talos z_c 0.877 m, Fig. 5 timing, a = 10, b = 1: a C / D = 0.27, a C^3 / D
+    """The erratum: Talos z_c 0.877 m, Fig. 5 timing, a = 10, b = 1: a C / D = 0.27, a C^3 / D
     = 1.10 for the printed form, whose footholds therefore run away."""
     d = 10.0 * FIG5.c**2 + (FIG5.s / FIG5.t_c) ** 2
     good = _error_gain(lambda x, v, vi: foothold_offset(x, v, vi, FIG5, 10.0, 1.0))
@@ -79,10 +78,6 @@ def test_erratum_error_gains() -> None:
     assert abs(bad) == pytest.approx(10.0 * FIG5.c**3 / d, rel=1e-5)
     assert abs(good) == pytest.approx(0.27, abs=0.005)
     assert abs(bad) == pytest.approx(1.10, abs=0.005)
-
-
-def test_eq18_travel() -> None:
-    assert double_support_travel(0.45, 0.1) == pytest.approx(0.045)
 
 
 def test_periodic_closed_forms_match_the_two_step_fixed_point() -> None:

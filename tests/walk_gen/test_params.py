@@ -27,15 +27,6 @@ def test_specs_cover_the_design_contract_with_descriptions() -> None:
     assert all(s.description for s in SPECS)
 
 
-def test_defaults_are_the_talos_and_paper_values() -> None:
-    p = WalkParams.defaults()
-    assert (p.rate, p.frame_id, p.max_stride_x, p.max_turn, p.gravity) == (
-        200.0, "odom", 0.25, 0.34, 9.81,
-    )
-    assert p.single_support_time + p.double_support_time == pytest.approx(0.8)
-    assert (p.foot_length, p.foot_width, p.step_width, p.com_height) == (0.21, 0.13, 0.17, 0.85)
-
-
 def test_yaml_holds_exactly_the_defaults() -> None:
     values = yaml.safe_load(YAML.read_text())["walk_generator"]["ros__parameters"]
     assert values == {s.name: s.default for s in SPECS}

@@ -7,6 +7,7 @@ import math
 
 import numpy as np
 import pytest
+from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import Twist
 from lipm_msgs.msg import Footsteps, StepCommand, WalkTarget
 
@@ -17,6 +18,12 @@ PERIOD_NS = 5_000_000  # 200 Hz
 
 def _stamp_ns(msg: WalkTarget) -> int:
     return msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+
+
+def _diagnostic(msg: DiagnosticArray, key: str) -> str:
+    """The value of ``key`` in the walk generator's status of a /diagnostics message."""
+    status = next(s for s in msg.status if s.name.startswith("walk_generator"))
+    return next(kv.value for kv in status.values if kv.key == key)
 
 
 def _com_x(msgs: list[WalkTarget]) -> np.ndarray:
@@ -51,6 +58,7 @@ def _walk_for(ros, pub, seconds: float, **command) -> None:
 
 
 def test_pattern_clock_stamps_are_exact_and_never_repeat(ros, nodes):
+    diagnostics = ros.subscribe(DiagnosticArray, "/diagnostics")
     targets, _ = _start(ros, nodes)
     ros.spin_for(2.0)
     stamps = np.array([_stamp_ns(m) for m in targets.messages])
@@ -58,8 +66,12 @@ def test_pattern_clock_stamps_are_exact_and_never_repeat(ros, nodes):
     assert len(stamps) > 200
     assert np.all(gaps > 0), "a stamp repeated or went back"
     assert np.all(gaps % PERIOD_NS == 0), "stamps off the 5 ms pattern clock"
-    # A late timer skips samples (counted as deadline misses) but never shifts the grid.
-    assert np.mean(gaps == PERIOD_NS) > 0.8  # loose: CI machines are shared
+    # A late timer skips samples but never shifts the grid, and counts what it skipped.
+    skipped = int(np.sum(gaps // PERIOD_NS - 1))
+    reports = len(diagnostics)
+    assert ros.wait_for(lambda: len(diagnostics) > reports, timeout=5.0)
+    misses = int(_diagnostic(diagnostics.messages[-1], "deadline_misses"))
+    assert misses >= skipped
     # While standing it keeps publishing the standing target.
     assert all(m.support == WalkTarget.SUPPORT_DOUBLE for m in targets.messages)
     assert np.ptp(_com_x(targets.messages)) < 1e-9

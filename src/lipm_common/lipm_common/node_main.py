@@ -4,17 +4,16 @@ SIGINT and SIGTERM shut the context down (rclpy's own signal handlers); spinning
 with ``ExternalShutdownException`` or ``KeyboardInterrupt``, which is a normal stop: exit 0, no
 traceback. A signal can also land inside rclpy: rclpy's handler chains to Python's, whose
 KeyboardInterrupt raised while a message is being converted surfaces as a RuntimeError of the
-take, before rclpy's signal thread has shut the context down (seen on a loaded CI machine).
+take, before rclpy's signal thread has shut the context down (it happens on a loaded machine).
 So the Python-level handlers installed here note every stop signal, and any exception after
 one is the requested stop too. An invalid parameter at start-up is reported in one line and
 exits 2.
 
 A node on a latency budget (the stabilizer) asks for rclpy's EventsExecutor: its wait and
-dispatch are C++, about 0.1 ms (p50) to 0.25 ms (p99) less from a message's arrival to its
-callback than the SingleThreadedExecutor's Python loop on these machines. It is experimental in
-rclpy (Jazzy's 7.1.6, installed here, has it; an rclpy without it gets the SingleThreadedExecutor),
-and its ``spin()`` did not return on SIGINT here, so it is spun in slices of
-``_SPIN_SLICE`` until the context shuts down.
+dispatch are C++, a shorter way from a message's arrival to its callback than the
+SingleThreadedExecutor's Python loop. It is experimental in rclpy (an rclpy without it gets the
+SingleThreadedExecutor), and its ``spin()`` does not return on SIGINT, so it is spun in slices
+of ``_SPIN_SLICE`` until the context shuts down.
 """
 
 from __future__ import annotations

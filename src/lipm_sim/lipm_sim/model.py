@@ -197,7 +197,7 @@ def build_model(
 def _sole_clearance(
     spec: mujoco.MjSpec, feet: dict[Side, str], foot_links: dict[Side, str]
 ) -> float:
-    """Height of the sole frame above the bottom of its foot's box (left foot; Talos: 3 mm).
+    """Height of the sole frame above the bottom of its foot's box (left foot).
 
     Both are in the foot link's frame, which the URDF aligns with the sole."""
     link = _body(spec, foot_links[Side.LEFT])

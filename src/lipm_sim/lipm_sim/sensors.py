@@ -8,7 +8,7 @@
   compensation does); it is reported about the sole frame's origin in the sole frame's axes,
   a frame the stabilizer's model knows.
 - Ground truth: base pose, whole-body CoM, and the contact centre of pressure (the contact
-  points' normal-force-weighted mean, exactly the ZMP on a plane floor) of all feet and of each.
+  points' normal-force-weighted mean, exactly the ZMP on a plane floor) of both feet.
 """
 
 from __future__ import annotations
@@ -43,7 +43,6 @@ class FootWrench:
 @dataclass(frozen=True)
 class FootContact:
     force: np.ndarray  # total contact force of the floor on this foot, world [N]
-    cop: np.ndarray | None  # centre of pressure on the floor, world (None without contact)
     sole_position: np.ndarray  # sole frame origin, world
     sole_rotation: np.ndarray  # 3 x 3, world
 
@@ -117,7 +116,6 @@ def ground_truth(sm: SimModel, d: mujoco.MjData) -> GroundTruth:
         pts, sole = contacts[side], sm.feet[side].sole
         feet[side] = FootContact(
             force=sum((f for _, f in pts), np.zeros(3)),
-            cop=_cop(pts, sm.floor_normal),
             sole_position=d.xpos[sole].copy(),
             sole_rotation=d.xmat[sole].reshape(3, 3).copy(),
         )

@@ -65,10 +65,9 @@ def resolve_robot_files(robot: str, urdf_path: str, srdf_path: str) -> tuple[Pat
 
 @dataclass(frozen=True)
 class Leg:
-    """Index sets of one leg in the reduced (IK) model."""
+    """One leg in the reduced (IK) model: six 1-DoF joints from the base to its sole frame."""
 
     frame_id: int  # sole frame
-    joint_ids: tuple[int, ...]  # root -> foot order
 
 
 @dataclass(frozen=True)
@@ -164,17 +163,13 @@ def load_robot(
     to_q = np.concatenate([np.arange(full.idx_qs[j], full.idx_qs[j] + full.nqs[j]) for j in kept])
     to_v = np.concatenate([np.arange(full.idx_vs[j], full.idx_vs[j] + full.nvs[j]) for j in kept])
 
-    def leg(frame: str) -> Leg:
-        fid = reduced.getFrameId(frame)
-        return Leg(fid, _leg_joints(reduced, fid, frame))
-
     return RobotModel(
         full=full,
         reduced=reduced,
         q_ref_full=q_ref,
         q_ref_reduced=q_ref[to_q].copy(),
-        left=leg(left_foot_frame),
-        right=leg(right_foot_frame),
+        left=Leg(reduced.getFrameId(left_foot_frame)),
+        right=Leg(reduced.getFrameId(right_foot_frame)),
         left_frame_full=lf,
         right_frame_full=rf,
         joint_names=tuple(full.names[j] for j in range(2, full.njoints)),

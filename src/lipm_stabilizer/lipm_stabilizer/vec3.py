@@ -1,7 +1,7 @@
 """3-vector helpers on plain floats for the per-tick path.
 
-numpy's ``cross``, ``norm`` and ``all(isfinite)`` on 3- and 4-vectors cost microseconds each
-(axis moves, dispatch); these do the same arithmetic on Python floats.
+numpy's ``cross`` and ``all(isfinite)`` on 3- and 4-vectors cost microseconds each (axis moves,
+dispatch); these do the same arithmetic on Python floats.
 """
 
 from __future__ import annotations
@@ -23,6 +23,3 @@ def finite(values: Vec) -> bool:
     """Every value finite."""
     return all(map(math.isfinite, values))
 
-
-def norm(values: Vec) -> float:
-    return math.sqrt(sum(x * x for x in values))

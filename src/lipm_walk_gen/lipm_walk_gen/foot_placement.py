@@ -84,15 +84,11 @@ def foothold_offset(
     return (a * c * (x_d - t_c * s * v_i) + b * (s / t_c) * (v_d - c * v_i)) / d
 
 
-def double_support_travel(v_f: float, double_support: float) -> float:
-    """Eq. 18: d = v_f T_dbl, the CoM travel of the constant-velocity double support."""
-    return v_f * double_support
-
-
 def periodic_sagittal(stride: float, timing: StepTiming) -> tuple[float, float]:
     """(X, V): single support runs from (-X, V) to (X, V), the double support adds V T_dbl.
 
-    From X = C (-X) + T_c S V and 2X + V T_dbl = stride (eq. 16 and 18).
+    From X = C (-X) + T_c S V and 2X + V T_dbl = stride (eq. 16 and 18). Reference: the
+    closed form of ``periodic_end_states`` for a straight gait (tests compare the two).
     """
     c, s, t_c = timing.c, timing.s, timing.t_c
     x = stride / (2.0 + (1.0 + c) * timing.double_support / (t_c * s))
@@ -103,7 +99,7 @@ def periodic_lateral(width: float, timing: StepTiming) -> tuple[float, float]:
     """(Y, |v|): single support starts and ends Y from the ankle toward the other foot.
 
     The CoM arrives moving toward the ankle and leaves at the same speed: Y = C Y - T_c S |v|
-    and 2Y - |v| T_dbl = width.
+    and 2Y - |v| T_dbl = width. Reference, as ``periodic_sagittal``.
     """
     c, s, t_c = timing.c, timing.s, timing.t_c
     y = width / (2.0 + (c - 1.0) * timing.double_support / (t_c * s))

@@ -1,4 +1,4 @@
-"""Starting from rest and coming back to rest (issue item 5), in closed form.
+"""Starting from rest and coming back to rest, in closed form.
 
 Start: a weight shift in double support. Seen in the rest frame (origin midway between the
 parallel feet), each axis gets the cubic ZMP
