@@ -87,7 +87,7 @@ def _robot_picture(bag: WalkBag, replay: RobotReplay, params: WalkParams, label:
     snapshots = [replay.kinematics(qs[rows[p]]) for p in picks]
     samples = [chosen[p] for p in picks]
     captions = [f"t = {w.t[k]:.1f} s, step {w.step_index[k] + 1}\n"
-                f"{SUPPORT_NAMES.get(int(w.support[k]), '?')}" for k in samples]
+                f"{SUPPORT_NAMES[Support(int(w.support[k]))]}" for k in samples]
     if bag.true_base is not None:
         what = ("the simulated robot from the measured joint_states (Pinocchio FK, "
                 "ground-truth base)")

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import textwrap
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from matplotlib.axes import Axes
@@ -25,8 +26,8 @@ from lipm_walk_gen.footprint import corners
 
 SIDE_COLOURS = {Side.LEFT: "tab:blue", Side.RIGHT: "tab:red"}
 SUPPORT_COLOURS = {Support.DOUBLE: "0.85", Support.LEFT: "#cfe0f3", Support.RIGHT: "#f6d0d0"}
-MEASURED_ZMP = {"color": "tab:purple", "alpha": 0.7}
-TRUE_COM = {"color": "tab:orange"}
+MEASURED_ZMP: dict[str, Any] = {"color": "tab:purple", "alpha": 0.7}
+TRUE_COM: dict[str, Any] = {"color": "tab:orange"}
 
 
 @dataclass(frozen=True)
@@ -56,7 +57,7 @@ def plot_top_view(
     ax = fig.subplots()
     for k, (x, y, yaw, side) in enumerate(footholds):
         sole = corners(np.array([x, y]), np.array(yaw), foot_length, foot_width)
-        colour = SIDE_COLOURS[int(side)]
+        colour = SIDE_COLOURS[Side(int(side))]
         ax.add_patch(Polygon(sole, closed=True, facecolor=colour, alpha=0.18, edgecolor=colour,
                              lw=1.0))
         ax.annotate(str(k), (x, y), ha="center", va="center", fontsize=7, color=colour)
@@ -90,7 +91,7 @@ def _shade_supports(ax: Axes, t: np.ndarray, support: np.ndarray) -> None:
     starts = np.concatenate([[0], edges])
     ends = np.concatenate([edges, [len(t) - 1]])
     for a, b in zip(starts, ends, strict=True):
-        ax.axvspan(t[a], t[b], color=SUPPORT_COLOURS[int(support[a])], lw=0, zorder=0)
+        ax.axvspan(t[a], t[b], color=SUPPORT_COLOURS[Support(int(support[a]))], lw=0, zorder=0)
 
 
 def plot_time_series(

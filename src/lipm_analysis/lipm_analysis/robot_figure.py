@@ -4,6 +4,7 @@ kinematics (``robot_replay``) standing on its footprints (matplotlib, no pyplot)
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 from matplotlib.figure import Figure
@@ -29,8 +30,8 @@ def _heading(kin: Kinematics) -> float:
     return float(np.arctan2(x[1], x[0]))
 
 
-def _footprint(ax, x: float, y: float, yaw: float, side: int, length: float, width: float,
-               alpha: float) -> None:
+def _footprint(ax: Any, x: float, y: float, yaw: float, side: Side, length: float,
+               width: float, alpha: float) -> None:
     sole = corners(np.array([x, y]), np.array(yaw), length, width)
     poly = np.column_stack([sole, np.zeros(len(sole))])
     colour = SIDE_COLOURS[side]
@@ -55,7 +56,7 @@ def plot_robot_snapshots(
         cx, cy = kin.com[:2]
         near = np.all(np.abs(footholds[:, :2] - (cx, cy)) < HALF_VIEW, axis=1)
         for x, y, yaw, side in footholds[near]:
-            _footprint(ax, x, y, yaw, int(side), foot_length, foot_width, 0.15)
+            _footprint(ax, x, y, yaw, Side(int(side)), foot_length, foot_width, 0.15)
         for (a, b), limb in zip(kin.segments, kin.limbs, strict=True):
             ax.plot(*np.column_stack([a, b]), color=LIMB_COLOURS[int(limb)],
                     lw=2.6 if limb != BODY else 3.2, solid_capstyle="round")

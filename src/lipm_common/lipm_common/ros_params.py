@@ -60,10 +60,10 @@ class ParameterBinding[T]:
         # Read-only parameters first: ``defaults`` may derive the others' defaults from them
         # (a gamepad profile); a value the user sets still overrides what it derives.
         ordered = sorted(self._specs.values(), key=lambda s: not s.read_only)
-        derived: Mapping[str, Value] | None = None if defaults else {}
+        derived: Mapping[str, Value] | None = None
         for spec in ordered:
             if derived is None and not spec.read_only:
-                derived = self._derive(defaults, values)
+                derived = self._derive(defaults, values) if defaults else {}
             default = spec.default if derived is None else derived.get(spec.name, spec.default)
             values[spec.name] = self._declare(spec, default)
         try:

@@ -100,7 +100,7 @@ def evaluate(
     margins = []
     half_l, half_w = 0.5 * walk.foot_length, 0.5 * walk.foot_width
     offsets = np.array([[sx * half_l, sy * half_w, 0.0] for sx in (-1, 1) for sy in (-1, 1)])
-    for k in np.flatnonzero(support != 0):
+    for k in np.flatnonzero(support != Support.DOUBLE).tolist():
         if not np.isfinite(zmp[k, 0]):
             margins.append(-math.inf)
             continue

@@ -131,9 +131,10 @@ class SimParams:
         """Validate ranges (``ParamSpec``) and cross-constraints; ``ValueError`` says why."""
         v = validate(SPECS, values)
         check_robot_choice(v)
-        if 1.0 / v["rate"] < v["timestep"]:
-            raise ValueError(f"rate ({v['rate']} Hz) must not exceed 1 / timestep")
-        return cls(**{f.name: v[f.name] for f in fields(cls)})
+        p = cls(**{f.name: v[f.name] for f in fields(cls)})  # type: ignore[arg-type]
+        if 1.0 / p.rate < p.timestep:
+            raise ValueError(f"rate ({p.rate} Hz) must not exceed 1 / timestep")
+        return p
 
     @classmethod
     def defaults(cls) -> SimParams:

@@ -68,7 +68,9 @@ def make_simulation(params: SimParams) -> Simulation:
         kp, kd, sm.effort_limit, params.command_extrapolation, params.start_blend_time
     )
     sim = Simulation(sm, servo, params.fall_height)
-    posture = group_state(srdf, params.reference_posture) if params.reference_posture else {}
+    posture = {}
+    if srdf is not None and params.reference_posture:
+        posture = group_state(srdf, params.reference_posture)
     q = np.array([posture.get(name, 0.0) for name in sm.joint_names])
     stand(sim, q, (params.floor_slope_x, params.floor_slope_y))
     return sim

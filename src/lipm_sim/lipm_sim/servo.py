@@ -82,7 +82,8 @@ class JointServo:
             return stream
         w = max(w, 0.0)
         w = w * w * (3.0 - 2.0 * w)
-        return tuple(h + w * (s - h) for h, s in zip(self._held, stream, strict=True))
+        (q0, v0, tau0), (q1, v1, tau1) = self._held, stream
+        return q0 + w * (q1 - q0), v0 + w * (v1 - v0), tau0 + w * (tau1 - tau0)
 
     def _stream(self, t: float) -> Targets:
         last, prev = self._last, self._prev

@@ -269,23 +269,24 @@ class StabilizerParams:
         """Validate ranges (``ParamSpec``) and cross-constraints; ``ValueError`` says why."""
         v = validate(SPECS, values)
         check_robot_choice(v)
-        if v["sensor_timeout"] < 1.0 / v["rate"]:
+        p = cls(**{f.name: v[f.name] for f in fields(cls)})  # type: ignore[arg-type]
+        if p.sensor_timeout < p.dt:
             raise ValueError(
-                f"sensor_timeout ({v['sensor_timeout']} s) must be at least one tick "
-                f"(1/rate = {1.0 / v['rate']:.4g} s)"
+                f"sensor_timeout ({p.sensor_timeout} s) must be at least one tick "
+                f"(1/rate = {p.dt:.4g} s)"
             )
-        if v["ik_tolerance"] >= v["ik_unreachable_threshold"]:
+        if p.ik_tolerance >= p.ik_unreachable_threshold:
             raise ValueError("ik_tolerance must be below ik_unreachable_threshold")
-        if v["zmp_feedback_frequency"] * v["zmp_feedback_damping"] * 2.0 / v["rate"] > 0.5:
+        if p.zmp_feedback_frequency * p.zmp_feedback_damping * 2.0 * p.dt > 0.5:
             raise ValueError(
                 "zmp_feedback_frequency x damping too high for the rate (2 zeta omega dt must "
                 "stay below 0.5)"
             )
-        if v["step_adjust_frequency"] * 2.0 / v["rate"] > 0.5:
+        if p.step_adjust_frequency * 2.0 * p.dt > 0.5:
             raise ValueError(
                 "step_adjust_frequency too high for the rate (2 frequency / rate must stay "
                 "below 0.5)"
             )
-        if v["inclination_time_constant"] < 1.0 / v["rate"]:
+        if p.inclination_time_constant < p.dt:
             raise ValueError("inclination_time_constant must be at least one tick (1/rate)")
-        return cls(**{f.name: v[f.name] for f in fields(cls)})
+        return p

@@ -233,9 +233,9 @@ class Stabilizer:
             world.append(WorldWrench(force, moment.tolist(), soles[w.side][2]))
             loaded[w.side] = force[2] >= self.params.min_contact_force
         planned = []
-        for side, w in zip(SIDES, (ff.left_wrench, ff.right_wrench), strict=True):
-            force = w[:3].tolist()
-            moment = w[3:] + cross(soles[side], force)
+        for side, wrench in zip(SIDES, (ff.left_wrench, ff.right_wrench), strict=True):
+            force = wrench[:3].tolist()
+            moment = wrench[3:] + cross(soles[side], force)
             planned.append(WorldWrench(force, moment.tolist(), soles[side][2]))
         limit = self.params.min_contact_force
         return zmp_from_wrenches(world, limit), zmp_from_wrenches(planned, limit), loaded

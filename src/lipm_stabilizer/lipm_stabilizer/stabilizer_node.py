@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import time
 from array import array
+from functools import partial
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray
@@ -31,7 +32,7 @@ from lipm_common import cdr
 from lipm_common.diagnostics import OK, WARN, diagnostic_array
 from lipm_common.node_main import run
 from lipm_common.ros_params import ParameterBinding, ParameterError
-from lipm_common.sides import Side
+from lipm_common.sides import SIDES, Side
 from lipm_common.tick_stats import TickStats
 from lipm_stabilizer.params import SPECS, StabilizerParams
 from lipm_stabilizer.stabilizer import Stabilizer
@@ -114,10 +115,10 @@ class StabilizerNode(Node):
         )
         sensor_qos = QoSProfile(depth=5)
         self.create_subscription(Imu, "imu", self._on_imu, sensor_qos)
-        for side in (Side.LEFT, Side.RIGHT):
+        for side in SIDES:
             self.create_subscription(
-                WrenchStamped, f"{side.label}_foot_wrench",
-                lambda m, side=side: self._on_wrench(side, m), sensor_qos,
+                WrenchStamped, f"{side.label}_foot_wrench", partial(self._on_wrench, side),
+                sensor_qos,
             )
         self._stats = TickStats()
         # output messages reused from tick to tick (see the module docstring)
@@ -209,7 +210,7 @@ class StabilizerNode(Node):
             o = base.pose.orientation
             o.x, o.y, o.z, o.w = out.base_orientation.tolist()
             self._pub_base.publish(base)
-        if zmp_listened:
+        if zmp_listened and out.measured_zmp is not None:
             zmp = self._zmp
             zmp.header = header
             _set_xyz(zmp.point, out.measured_zmp)

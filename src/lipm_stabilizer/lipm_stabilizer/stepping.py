@@ -124,7 +124,7 @@ class StepAdjustment:
         if not self.enabled:
             return self.offset
         sensed = tilt is not None and tilt_rate is not None
-        if sensed:
+        if tilt is not None and tilt_rate is not None:
             self.error = capture_point_error(tilt, tilt_rate, height, self._g)
         elif not self.active():
             return self.offset

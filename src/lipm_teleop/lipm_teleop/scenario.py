@@ -27,6 +27,7 @@ import math
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
+from typing import NoReturn
 
 import yaml
 
@@ -120,7 +121,7 @@ class _Parser:
         self.source = source
         self._constructor = yaml.constructor.SafeConstructor()
 
-    def fail(self, node: yaml.Node, reason: str) -> None:
+    def fail(self, node: yaml.Node, reason: str) -> NoReturn:
         raise ScenarioError(f"{self.source}:{node.start_mark.line + 1}: {reason}")
 
     def mapping(self, node: yaml.Node, what: str, allowed: set[str]) -> dict[str, yaml.Node]:
@@ -276,5 +277,5 @@ def _interpolate(keys: list[tuple[float, float]], t: float) -> float:
     return keys[-1][1]
 
 
-def _fail(scenario: Scenario, frame: Frame, reason: str) -> None:
+def _fail(scenario: Scenario, frame: Frame, reason: str) -> NoReturn:
     raise ScenarioError(f"{scenario.source}:{frame.line}: {reason}")

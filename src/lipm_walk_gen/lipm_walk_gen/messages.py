@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+import numpy as np
 from builtin_interfaces.msg import Time as TimeMsg
 from geometry_msgs.msg import Point, Pose, Quaternion, Vector3
 from lipm_msgs.msg import Footstep as FootstepMsg
@@ -15,6 +16,8 @@ from lipm_msgs.msg import WalkTarget
 from std_msgs.msg import Header
 
 from lipm_walk_gen.pattern import FootPose, Footstep, PatternSample
+
+Vector = Sequence[float] | np.ndarray
 
 
 def stamp_parts(origin_ns: int, t: float) -> tuple[int, int]:
@@ -28,11 +31,11 @@ def pattern_stamp(origin_ns: int, t: float) -> TimeMsg:
     return TimeMsg(sec=sec, nanosec=nanosec)
 
 
-def _set_xyz(msg: Point | Vector3, v: Sequence[float]) -> None:
+def _set_xyz(msg: Point | Vector3, v: Vector) -> None:
     msg.x, msg.y, msg.z = float(v[0]), float(v[1]), float(v[2])
 
 
-def _set_xyzw(msg: Quaternion, q: Sequence[float]) -> None:
+def _set_xyzw(msg: Quaternion, q: Vector) -> None:
     """A (x, y, z, w) quaternion."""
     msg.x, msg.y, msg.z, msg.w = float(q[0]), float(q[1]), float(q[2]), float(q[3])
 
@@ -42,7 +45,7 @@ def _set_pose(msg: Pose, foot: FootPose) -> None:
     _set_xyzw(msg.orientation, foot.quaternion)
 
 
-def point(v: Sequence[float]) -> Point:
+def point(v: Vector) -> Point:
     msg = Point()
     _set_xyz(msg, v)
     return msg
