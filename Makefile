@@ -12,16 +12,20 @@ SCENARIO ?= paper_experiment
 SIM ?= 0
 RTF ?= 0.5
 
-.PHONY: setup build test lint bench sim-eval demo clean
+.PHONY: setup build test test-unit lint bench sim-eval demo clean
 
 setup build:
 	@bash scripts/setup.sh
 
+# Every test (CI); test-unit: the tier without a ROS graph or the simulator.
 test: setup
 	@$(IN_ENV) python -m pytest $(PYTEST_ARGS)
 
+test-unit: setup
+	@$(IN_ENV) python -m pytest -m unit $(PYTEST_ARGS)
+
 lint: setup
-	@$(IN_ENV) ruff check src tests bench scripts
+	@$(IN_ENV) ruff check src tests bench scripts && mypy
 
 # Every bench/bench_*.py, each printing its table, then a compact summary. The node benches
 # measure for BENCH_SECONDS (default 60 s walk_generator, 30 s stabilizer): BENCH_SECONDS=10
@@ -35,7 +39,7 @@ demo: setup
 	@$(IN_ENV) walk_demo --scenario "$(SCENARIO)" $(if $(filter 1,$(SIM)),--sim \
 		--real-time-factor "$(RTF)" --output demo_output/sim,--output demo_output)
 
-# The simulated experiments of issue 7 (MuJoCo): paper walk, push, ramp; feedback on and off.
+# The simulated experiments (MuJoCo): paper walk, push, ramp; feedback on and off.
 sim-eval: setup
 	@$(IN_ENV) python -m lipm_sim.sim_eval
 
