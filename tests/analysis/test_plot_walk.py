@@ -54,3 +54,25 @@ def test_a_simulated_run_draws_the_simulated_robot(sim_bag: Path, tmp_path: Path
     # the stabilizer's output, not the measured joints, against the targets
     assert "IK residuals, FK of joint_command vs walk_target" in text
     assert "base from base_pose" in text and "fell: no" in text
+
+
+def test_check_passes_the_generators_walk_and_catches_a_broken_one(
+    walk_bag: Path, tmp_path: Path, capsys
+) -> None:
+    from walk_bags import write_walk_bag
+
+    from lipm_analysis.bag_io import WALK_TOPICS
+
+    assert main([str(walk_bag), "--check"]) == 0
+    assert "every physical check of the walk holds" in capsys.readouterr().out
+
+    def jump(k: int, msg: object) -> None:
+        if k == 600:  # in the walk: the ZMP a metre away, out of every support polygon
+            msg.zmp.y += 1.0  # type: ignore[attr-defined]
+
+    broken = tmp_path / "broken"
+    write_walk_bag(broken, {"walk_target": WALK_TOPICS["walk_target"]}, tamper=jump)
+    params = tmp_path / "walk.yaml"
+    params.write_text("walk_generator:\n  ros__parameters:\n    foot_width: 0.13\n")
+    assert main([str(broken), "--check", "--params", str(params)]) == 1
+    assert "the ZMP leaves the support polygon by 0.9" in capsys.readouterr().out

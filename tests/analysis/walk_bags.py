@@ -44,10 +44,12 @@ def _stamp_ns(stamp: TimeMsg) -> int:
 
 
 def write_walk_bag(
-    path: Path, topics: Mapping[str, str] = WALK_TOPICS, sim: bool = False
+    path: Path, topics: Mapping[str, str] = WALK_TOPICS, sim: bool = False,
+    tamper: Callable[[int, WalkTarget], None] | None = None,
 ) -> None:
     """Record the short walk's ``topics`` (a subset of ``WALK_TOPICS`` and ``SIM_TOPICS``) into
-    ``path``; ``sim``: as a simulated run (see the module's note)."""
+    ``path``; ``sim``: as a simulated run (see the module's note); ``tamper(k, msg)`` may
+    change the k-th walk target before it is written."""
     params = WalkParams.defaults()
     gen = WalkGenerator(params)
     stabilizer = Stabilizer(StabilizerParams.from_values({}))
@@ -82,6 +84,8 @@ def write_walk_bag(
                     header=header, walk=command.walk, stride_x=command.stride_x))
             sample = gen.sample(t)
             target = fill_walk_target(WalkTarget(), header, sample, stamp_origin)
+            if tamper is not None:
+                tamper(k, target)
             put("walk_target", _stamp_ns(stamp), target)
             nxt = sample.next_footstep  # published when the plan changes, as the node does
             key = (sample.step_index, nxt.index, tuple(nxt.pose.position))

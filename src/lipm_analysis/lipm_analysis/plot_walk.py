@@ -1,6 +1,7 @@
 """``plot_walk``: the pictures and the summary of a recorded walk, from any rosbag2 bag.
 
     plot_walk BAG [--output DIR] [--robot talos | --urdf FILE --srdf FILE] [--title TEXT]
+    plot_walk BAG --check [--params walk_generator.yaml]
 
 Reads the bag with ``rosbags`` (no ROS needed; a bag of ``ros2 bag record`` too) and writes
 ``walk_topview.png`` (like the paper's Fig. 12), ``walk_timeseries.png`` (like Fig. 5),
@@ -18,6 +19,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import yaml
 
 from lipm_analysis.bag_io import Foothold, Points, WalkBag, matching_stamps, read_bag, walk_since
 from lipm_analysis.plotting import Trace, plot_time_series, plot_top_view
@@ -29,6 +31,7 @@ from lipm_analysis.robot_replay import (
     load,
     replay_configurations,
 )
+from lipm_analysis.walk_checks import violations
 from lipm_analysis.walk_summary import format_summary
 from lipm_common.sides import Side, Support
 from lipm_walk_gen.params import WalkParams
@@ -154,6 +157,24 @@ def write_outputs(
     return written
 
 
+def check(bag_path: Path, params: WalkParams) -> list[str]:
+    """The physical invariants (``walk_checks``) the bag's walk_target samples break."""
+    walk = read_bag(bag_path).walk
+    if walk is None:
+        return ["no walk_target in the bag"]
+    return violations(walk, params)
+
+
+def _walk_params(path: Path | None) -> WalkParams:
+    """The walk generator's parameters: its defaults, or a parameters file's
+    ``walk_generator: ros__parameters:`` section on top of them."""
+    if path is None:
+        return WalkParams.defaults()
+    doc = yaml.safe_load(path.read_text()) or {}
+    values = doc.get("walk_generator", {}).get("ros__parameters", {})
+    return WalkParams.from_values(values)
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="plot_walk", description=__doc__.split("\n\n")[0])
     parser.add_argument("bag", type=Path, help="rosbag2 directory (MCAP or sqlite3)")
@@ -163,9 +184,26 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--robot", default="talos", help="robot model (default: %(default)s)")
     parser.add_argument("--urdf", default="", help="URDF of another robot (overrides --robot)")
     parser.add_argument("--srdf", default="", help="its SRDF (half_sitting posture)")
+    parser.add_argument("--check", action="store_true",
+                        help="instead of drawing, check the walk's physical invariants at every "
+                        "walk_target sample (exit 1 if one does not hold)")
+    parser.add_argument("--params", type=Path, default=None,
+                        help="with --check: the walk generator's parameters file of the run "
+                        "(default: its shipped defaults)")
     args = parser.parse_args(argv)
     if not args.bag.exists():
         parser.error(f"no such bag: {args.bag}")
+    if args.check:
+        try:
+            params = _walk_params(args.params)
+        except (OSError, ValueError, AttributeError) as err:
+            parser.error(f"--params {args.params}: {err}")
+        found = check(args.bag, params)
+        for violation in found:
+            print(f"plot_walk: {violation}")
+        if not found:
+            print(f"{args.bag}: every physical check of the walk holds")
+        return 1 if found else 0
     written = write_outputs(args.bag, args.output or args.bag.resolve().parent, args.title,
                             args.robot, args.urdf, args.srdf)
     for path in written:
