@@ -10,7 +10,7 @@ from dataclasses import dataclass, fields
 from typing import Any
 
 from lipm_common.param_spec import ParamSpec, validate
-from lipm_stabilizer.params import FOOT_FRAME_SPECS, check_robot_choice
+from lipm_stabilizer.params import FOOT_FRAME_SPECS, ROBOT_SPEC, check_robot_choice
 
 FALL_HEIGHT = 0.8
 """[m] base height above the floor under which the robot has fallen (the default of fall_height)."""
@@ -19,13 +19,7 @@ FALL_HEIGHT = 0.8
 LIVE_PARAMETERS = frozenset({"push_time", "push_impulse_x", "push_impulse_y", "push_duration"})
 
 SPECS: tuple[ParamSpec, ...] = (
-    ParamSpec(
-        "robot",
-        "talos",
-        "robot model from example-robot-data (ignored if urdf_path is set)",
-        choices=("talos",),
-        read_only=True,
-    ),
+    ROBOT_SPEC,
     ParamSpec(
         "urdf_path", "", "URDF file of another biped, with collision boxes under the feet",
         read_only=True,

@@ -9,7 +9,15 @@ from typing import Any
 
 from lipm_common.param_spec import ParamSpec, validate
 
-#: The two sole frames, named alike wherever a node loads the robot (the simulator too).
+#: The robot and its two sole frames, named alike wherever a node loads the robot (the
+#: simulator too).
+ROBOT_SPEC = ParamSpec(
+    "robot",
+    "talos",
+    "robot model from example-robot-data (ignored if urdf_path is set)",
+    choices=("talos",),
+    read_only=True,
+)
 FOOT_FRAME_SPECS: tuple[ParamSpec, ...] = (
     ParamSpec(
         "left_foot_frame", "left_sole_link", "left sole frame (on the ground plane)", read_only=True
@@ -23,13 +31,7 @@ FOOT_FRAME_SPECS: tuple[ParamSpec, ...] = (
 )
 
 SPECS: tuple[ParamSpec, ...] = (
-    ParamSpec(
-        "robot",
-        "talos",
-        "robot model from example-robot-data (ignored if urdf_path is set)",
-        choices=("talos",),
-        read_only=True,
-    ),
+    ROBOT_SPEC,
     ParamSpec("urdf_path", "", "URDF file of another biped (overrides robot)", read_only=True),
     ParamSpec(
         "srdf_path", "", "SRDF file holding reference_posture (with urdf_path)", read_only=True
