@@ -6,9 +6,8 @@ PYTEST_ARGS ?=
 # make demo SCENARIO=circle (a name in lipm_teleop's config/scenarios) or SCENARIO=path/to.yaml
 SCENARIO ?= paper_experiment
 # make demo SIM=1: the same walk on the MuJoCo simulation (lipm_sim) at RTF x real time. The
-# nodes run on the simulated clock, so the walk does not depend on RTF; on two shared cores the
-# loop at real time misses 5 ms periods (skipped walk targets, late commands) and the robot
-# falls, at 0.5 it walks the paper's experiment (RTF=1 on a faster machine).
+# nodes run on the simulated clock, so the walk does not depend on RTF; half real time leaves
+# the whole graph its 5 ms periods on two cores (RTF=1 needs a faster machine).
 SIM ?= 0
 RTF ?= 0.5
 

@@ -14,7 +14,7 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 import pinocchio as pin
@@ -52,6 +52,10 @@ def _unit_rotation(value: Any, name: str) -> np.ndarray:
     return _rotation(quat / norm)
 
 
+_CONTACT = {s: tuple(float(s.carries(side)) for side in SIDES) for s in Support}
+"""Whether each foot (left, right) is on the ground in each support phase."""
+
+
 def _heading(quat_xyzw: np.ndarray) -> float:
     """Yaw of the x axis of a unit quaternion x, y, z, w, projected on the ground."""
     x, y, z, w = quat_xyzw.tolist()
@@ -86,8 +90,7 @@ class _Wrench:
     torque: np.ndarray
 
 
-@dataclass(frozen=True)
-class _Sensed:
+class _Sensed(NamedTuple):
     """What the fresh sensor data says at one target's stamp (None: not measured)."""
 
     tilt: np.ndarray | None  # body tilt against the plan (``tilt_of``), world x, y
@@ -97,8 +100,7 @@ class _Sensed:
     loaded: dict[Side, bool]  # per foot with a fresh wrench: at least min_contact_force
 
 
-@dataclass(frozen=True)
-class _Plan:
+class _Plan(NamedTuple):
     """The walk target moved under the robot by push recovery (the plan itself without it)."""
 
     feet: tuple[np.ndarray, np.ndarray]  # sole positions, left and right
@@ -286,8 +288,7 @@ class Stabilizer:
         ZMP by the inclination correction theta (ramped in and out over contact changes)."""
         ramp = dt / self.params.inclination_time_constant
         weights = self._contact
-        for i, side in enumerate(SIDES):
-            contact = float(target.support.carries(side))
+        for i, contact in enumerate(_CONTACT[target.support]):
             weights[i] += min(max(contact - weights[i], -ramp), ramp)
         feet = []
         quats = (target.left_foot[1], target.right_foot[1])

@@ -129,8 +129,9 @@ class StepAdjustment:
         elif not self.active():
             return self.offset
         w = self._w
+        swing = support.swing
         for side in SIDES:
-            swinging = support.swing is side and not loaded.get(side, False)
+            swinging = side is swing and not loaded.get(side, False)
             if not swinging:
                 self.velocity[side] = np.zeros(2)  # in contact: held where it is
                 continue

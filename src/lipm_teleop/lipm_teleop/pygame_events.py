@@ -51,7 +51,8 @@ SPECS: tuple[ParamSpec, ...] = (
     ),
     ParamSpec(
         "coalesce_interval_ms", 1,
-        "[ms] axis changes within this interval are published as one message",
+        "[ms] longest wait for the next SDL event while an axis change is pending (as "
+        "game_controller_node's parameter of that name)",
         low=0, read_only=True,
     ),
 )

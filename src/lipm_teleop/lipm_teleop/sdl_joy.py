@@ -9,8 +9,9 @@ Pure: the gamepad bridge feeds it SDL events as values (no pygame/SDL import her
   out and the rest rescaled by ``-1 / (1 - deadzone) / 32767`` (a float32), so up/left read +1,
   the output is continuous at the deadzone edge, and triggers (raw 0..32767) read 0 released and
   -1 fully pressed. Results are float32 values like the message's.
-- Publishing: on a button change, on an axis value change (after ``coalesce_interval_ms``), and
-  every ``1 / autorepeat_rate`` without one; nothing while no controller is open.
+- Publishing: on a button or axis value change (while an axis change is pending the SDL wait is
+  at most ``coalesce_interval_ms``), and every ``1 / autorepeat_rate`` without one; nothing
+  while no controller is open.
 
 One difference, deliberately: joy 3.3.0 as released for Jazzy checks autorepeat only when the SDL
 wait timed out, so a stream of events that change nothing (stick noise inside the deadzone)

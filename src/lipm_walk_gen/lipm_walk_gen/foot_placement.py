@@ -16,7 +16,8 @@ N = a (x_d - x_f)^2 + b (v_d - v_f)^2 is a parabola in x_i; dN/dx_i = 0 gives
 
 Erratum: the paper prints v_d in place of v_i in the first bracket. That expression is not the
 stationary point of N, and it feeds the velocity error back with gain a C^3 / D instead of
-a C / D (Talos at the Fig. 5 timing, a = 10, b = 1: 1.10 against 0.27), so footholds diverge.
+a C / D (Talos, z_c = 0.877 m, at the Fig. 5 timing, a = 10, b = 1: 1.10 against 0.27), so
+footholds diverge.
 
 Eq. 18: the double support moves the CoM at the constant velocity v_f by d = v_f T_dbl.
 
@@ -99,7 +100,7 @@ def periodic_lateral(width: float, timing: StepTiming) -> tuple[float, float]:
     """(Y, |v|): single support starts and ends Y from the ankle toward the other foot.
 
     The CoM arrives moving toward the ankle and leaves at the same speed: Y = C Y - T_c S |v|
-    and 2Y - |v| T_dbl = width. Reference, as ``periodic_sagittal``.
+    and 2Y + |v| T_dbl = width. Reference, as ``periodic_sagittal``.
     """
     c, s, t_c = timing.c, timing.s, timing.t_c
     y = width / (2.0 + (c - 1.0) * timing.double_support / (t_c * s))

@@ -57,7 +57,8 @@ SPECS: tuple[ParamSpec, ...] = (
     ),
     ParamSpec(
         "weight_shift_time", 0.8,
-        "Double support before the first step and after the last one [s]", 0.2, 5.0,
+        "Double support before the first step [s]; the one after the last step lasts 1, 1.5, 2 "
+        "or 3 times this, the first that keeps the ZMP inside the feet", 0.2, 5.0,
     ),
 )
 
