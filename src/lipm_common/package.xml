@@ -3,12 +3,17 @@
 <package format="3">
   <name>lipm_common</name>
   <version>0.1.0</version>
-  <description>Shared pieces of the lipm walking node set: parameter specifications and their ROS 2 declaration.</description>
+  <description>What the lipm walking packages share: sides and support phases, the step command, parameter specifications and their ROS 2 declaration, the clean-stop main, diagnostics, tick statistics, raw CDR helpers.</description>
   <maintainer email="lipm-walk@example.com">lipm walk team</maintainer>
   <license>Apache-2.0</license>
 
+  <exec_depend>python3-numpy</exec_depend>
   <exec_depend>rclpy</exec_depend>
   <exec_depend>rcl_interfaces</exec_depend>
+  <exec_depend>builtin_interfaces</exec_depend>
+  <exec_depend>std_msgs</exec_depend>
+  <exec_depend>diagnostic_msgs</exec_depend>
+  <exec_depend>ament_index_python</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
 

@@ -7,17 +7,21 @@
   <maintainer email="lipm-walk@example.com">lipm walk team</maintainer>
   <license>Apache-2.0</license>
 
-  <exec_depend>rclpy</exec_depend>
   <exec_depend>lipm_common</exec_depend>
   <exec_depend>lipm_stabilizer</exec_depend>
   <exec_depend>lipm_walk_gen</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-mujoco-pip</exec_depend>
+  <!-- talos_reduced_box.urdf: the stabilizer's Talos with boxes under the feet -->
+  <exec_depend>example-robot-data</exec_depend>
+  <!-- the simulator node -->
+  <exec_depend>rclpy</exec_depend>
+  <exec_depend>builtin_interfaces</exec_depend>
+  <exec_depend>std_msgs</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
-  <exec_depend>python3-numpy</exec_depend>
-  <exec_depend>mujoco</exec_depend>
-  <exec_depend>pinocchio</exec_depend>
-  <exec_depend>example-robot-data</exec_depend>
+  <exec_depend>diagnostic_msgs</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
 
