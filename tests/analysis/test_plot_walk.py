@@ -73,6 +73,12 @@ def test_check_passes_the_generators_walk_and_catches_a_broken_one(
     broken = tmp_path / "broken"
     write_walk_bag(broken, {"walk_target": WALK_TOPICS["walk_target"]}, tamper=jump)
     params = tmp_path / "walk.yaml"
-    params.write_text("walk_generator:\n  ros__parameters:\n    foot_width: 0.13\n")
+    # as ros2 param dump writes it: the node's name absolute, with rclpy's own parameters
+    params.write_text("/walk_generator:\n  ros__parameters:\n    foot_width: 0.13\n"
+                      "    use_sim_time: false\n")
     assert main([str(broken), "--check", "--params", str(params)]) == 1
     assert "the ZMP leaves the support polygon by 0.9" in capsys.readouterr().out
+    params.write_text("stabilizer:\n  ros__parameters:\n    rate: 200.0\n")
+    with pytest.raises(SystemExit):
+        main([str(broken), "--check", "--params", str(params)])
+    assert "no walk_generator" in capsys.readouterr().err

@@ -94,11 +94,12 @@ def test_short_scenario_through_the_graph(tmp_path: Path):
         assert bag.counts.get(qualified(topic), 0) > 0, (topic, bag.counts)
     assert bag.walk is not None and bag.joints is not None and bag.walk_timing is not None
     _assert_walked_and_rested(bag)
-    # The stabilizer answered every walk target with its joint states (the last ones may still
-    # have been on their way when the recording stopped).
+    # Once up, the stabilizer answered every walk target with its joint states (the last ones
+    # may still have been on their way when the recording stopped).
     targets, answered = bag.walk_timing.stamp, bag.joints.timing.stamp
     assert np.all(np.diff(np.round(targets * 1e9).astype(np.int64)) % 5_000_000 == 0)
-    assert len(np.setdiff1d(np.round(targets, 6), np.round(answered, 6))) <= 2
+    since_up = targets[targets >= answered.min()]
+    assert len(np.setdiff1d(np.round(since_up, 6), np.round(answered, 6))) <= 2
     assert not any(non_finite(bag).values())
     summary = (tmp_path / "out" / "summary.txt").read_text()
     assert f"steps taken: {len(bag.footholds)}" in summary and "non-finite values: 0" in summary

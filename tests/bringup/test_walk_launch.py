@@ -103,9 +103,11 @@ class TestPaperScenario(unittest.TestCase):
         self.assertEqual(walked[-1], "backward", kinds)
         self.assertLess(walked.index("turn right"), len(walked) - 1 - walked[::-1].index(
             "backward"), kinds)
-        stamps = {(t.header.stamp.sec, t.header.stamp.nanosec) for t in targets}
+        # Once up, the stabilizer answers every walk target (the last ones may be on their way).
         answered = {(j.header.stamp.sec, j.header.stamp.nanosec) for j in joints}
-        missing = stamps - answered
+        first = min(answered)
+        stamps = {(t.header.stamp.sec, t.header.stamp.nanosec) for t in targets}
+        missing = {s for s in stamps if s >= first} - answered
         self.assertLessEqual(len(missing), 2, "walk targets without their joint command")
         self.assertTrue(all(math.isfinite(v) for j in joints for v in j.position))
 

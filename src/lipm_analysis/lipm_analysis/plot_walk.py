@@ -34,7 +34,7 @@ from lipm_analysis.robot_replay import (
 from lipm_analysis.walk_checks import violations
 from lipm_analysis.walk_summary import format_summary
 from lipm_common.sides import Side, Support
-from lipm_walk_gen.params import WalkParams
+from lipm_walk_gen.params import SPECS, WalkParams
 
 SNAPSHOTS = 5
 DPI = 110
@@ -166,12 +166,22 @@ def check(bag_path: Path, params: WalkParams) -> list[str]:
 
 
 def _walk_params(path: Path | None) -> WalkParams:
-    """The walk generator's parameters: its defaults, or a parameters file's
-    ``walk_generator: ros__parameters:`` section on top of them."""
+    """The walk generator's parameters: its defaults, or those of a ROS 2 parameters file on top
+    of them: its ``/**``, then ``walk_generator`` or ``/walk_generator`` sections (as
+    ``--params-file`` reads them, or ``ros2 param dump`` writes them); names that are not the
+    walk generator's own (``use_sim_time``) are left out, as the node leaves them to rclpy."""
     if path is None:
         return WalkParams.defaults()
-    doc = yaml.safe_load(path.read_text()) or {}
-    values = doc.get("walk_generator", {}).get("ros__parameters", {})
+    doc = yaml.safe_load(path.read_text())
+    if not isinstance(doc, dict):
+        raise ValueError("not a ROS 2 parameters file (a YAML mapping)")
+    sections = [doc[key] for key in ("/**", "walk_generator", "/walk_generator")
+                if isinstance(doc.get(key), dict)]
+    if not sections:
+        raise ValueError("no walk_generator (or /**) section")
+    ours = {spec.name for spec in SPECS}
+    values = {name: value for section in sections
+              for name, value in (section.get("ros__parameters") or {}).items() if name in ours}
     return WalkParams.from_values(values)
 
 

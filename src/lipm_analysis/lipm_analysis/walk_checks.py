@@ -111,11 +111,12 @@ def touchdown_speeds(rec: WalkRecording) -> tuple[float, float]:
 
 
 def swing_apexes(rec: WalkRecording, params: WalkParams) -> np.ndarray:
-    """Highest height above the ground of the swing foot in each complete single support."""
+    """Highest height above the ground of the swing foot in each complete single support (one
+    the recording holds from lift-off to touch-down)."""
     ground = np.array([params.plane_slope_x, params.plane_slope_y])
     apexes = []
     for a, b, foot in _swing_windows(rec):
-        if b + 1 < len(rec.t):
+        if a > 0 and b + 1 < len(rec.t):
             apexes.append(np.max(foot[a : b + 1, 2] - foot[a : b + 1, :2] @ ground))
     return np.array(apexes)
 

@@ -28,7 +28,7 @@ from .params import StabilizerParams
 from .robot_model import RobotModel, load_robot, resolve_robot_files
 from .stepping import StepAdjustment
 from .vec3 import cross, finite
-from .walk_target import Target
+from .walk_target import Target, unit_quaternion
 
 
 def _vector(value: Any, size: int, name: str) -> np.ndarray:
@@ -45,11 +45,7 @@ def _rotation(quat_xyzw: np.ndarray) -> np.ndarray:
 
 def _unit_rotation(value: Any, name: str) -> np.ndarray:
     """The rotation of a quaternion x, y, z, w of norm 1 (within 0.1; normalised)."""
-    quat = _vector(value, 4, name)
-    norm = math.sqrt(float(quat @ quat))
-    if abs(norm - 1.0) > 0.1:
-        raise ValueError(f"{name} must be a unit quaternion x, y, z, w (norm {norm:.3g})")
-    return _rotation(quat / norm)
+    return _rotation(np.array(unit_quaternion(_vector(value, 4, name).tolist(), name)))
 
 
 _CONTACT = {s: tuple(float(s.carries(side)) for side in SIDES) for s in Support}

@@ -20,7 +20,7 @@ from functools import partial
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray
-from geometry_msgs.msg import Point, PointStamped, Pose, PoseStamped, WrenchStamped
+from geometry_msgs.msg import Point, PointStamped, PoseStamped, WrenchStamped
 from lipm_msgs.msg import WalkTarget
 from rclpy.node import Node
 from rclpy.qos import QoSProfile
@@ -68,18 +68,9 @@ def _seconds(stamp) -> float:
     return stamp.sec + stamp.nanosec * 1e-9
 
 
-def _values(pose: Pose) -> list[float]:
-    p, o = pose.position, pose.orientation
-    return [p.x, p.y, p.z, o.x, o.y, o.z, o.w]
-
-
 def target_from_msg(msg: WalkTarget) -> Target:
     """The core's target of one WalkTarget sample."""
-    vectors = (msg.com, msg.com_velocity, msg.com_acceleration, msg.zmp)
-    return Target.of_values(_seconds(msg.header.stamp), msg.support, [
-        *(c for v in vectors for c in (v.x, v.y, v.z)),
-        *_values(msg.left_foot), *_values(msg.right_foot), *_xyzw(msg.base_orientation),
-    ])
+    return Target.of_message(_seconds(msg.header.stamp), msg)
 
 
 def take_walk_target(data: bytes) -> tuple[Target, tuple[int, int], str]:

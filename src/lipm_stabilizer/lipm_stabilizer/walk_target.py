@@ -60,16 +60,44 @@ def _spans() -> dict[str, slice]:
 SPANS = _spans()
 """Each vector field's place in ``Target.of_values``' numbers."""
 SIZE = max(s.stop for s in SPANS.values())
+_KINDS = dict(FIELDS)
 _QUATERNIONS = tuple(
     (name, slice(s.stop - 4, s.stop)) for name, s in SPANS.items()
-    if dict(FIELDS)[name] in ("geometry_msgs/Quaternion", "geometry_msgs/Pose")
+    if _KINDS[name] in ("geometry_msgs/Quaternion", "geometry_msgs/Pose")
 )
 _COM_Z, _ZMP_Z = SPANS["com"].start + 2, SPANS["zmp"].start + 2
 
 
+def unit_quaternion(values: Sequence[float], name: str) -> list[float]:
+    """``values`` (x, y, z, w) normalised; ``ValueError`` if their norm is not 1 within 0.1."""
+    norm = math.sqrt(sum(q * q for q in values))
+    if abs(norm - 1.0) > 0.1:
+        raise ValueError(f"{name} must be a unit quaternion x, y, z, w (norm {norm:.3g})")
+    return [q / norm for q in values]
+
+
+def _message_values(kind: str, field: Any) -> list[float]:
+    """The numbers of one message field of ``kind`` (geometry_msgs, read by attribute)."""
+    if kind == "geometry_msgs/Pose":
+        return [*_message_values("geometry_msgs/Point", field.position),
+                *_message_values("geometry_msgs/Quaternion", field.orientation)]
+    if kind == "geometry_msgs/Quaternion":
+        return [field.x, field.y, field.z, field.w]
+    return [field.x, field.y, field.z]
+
+
+def _sample_values(field: Any) -> list[float]:
+    """The numbers of one ``PatternSample`` field: an array, or a FootPose (position, then
+    quaternion x, y, z, w)."""
+    if hasattr(field, "position"):
+        return [*field.position, *field.quaternion]
+    return [*field]
+
+
 @dataclass(frozen=True)
 class Target:
-    """One walk-target sample, validated; made by ``of_values`` (or ``of_sample``)."""
+    """One walk-target sample, validated; made by ``of_values`` (``of_message``,
+    ``of_sample``)."""
 
     stamp: float
     support: Support
@@ -101,28 +129,28 @@ class Target:
             bad = next(n for n, s in SPANS.items() if not all(map(math.isfinite, x[s])))
             raise ValueError(f"{bad} must be finite (got {x[SPANS[bad]]!r})")
         for name, span in _QUATERNIONS:
-            norm = math.sqrt(sum(q * q for q in x[span]))
-            if abs(norm - 1.0) > 0.1:
-                raise ValueError(f"{name} must be a unit quaternion x, y, z, w (norm {norm:.3g})")
-            x[span] = [q / norm for q in x[span]]
+            x[span] = unit_quaternion(x[span], name)
         if x[_COM_Z] - x[_ZMP_Z] < 0.05:
             raise ValueError("com must be at least 5 cm above the zmp")
         a = np.array(x)
-        poses = {name: (a[s.start : s.start + 3], a[s.start + 3 : s.stop])
-                 for name, s in SPANS.items() if dict(FIELDS)[name] == "geometry_msgs/Pose"}
-        return cls(
-            float(stamp), phase, a[SPANS["com"]], a[SPANS["com_velocity"]],
-            a[SPANS["com_acceleration"]], a[SPANS["zmp"]], poses["left_foot"],
-            poses["right_foot"], a[SPANS["base_orientation"]],
-        )
+        fields: dict[str, Any] = {
+            name: (a[s.start : s.start + 3], a[s.start + 3 : s.stop])
+            if _KINDS[name] == "geometry_msgs/Pose" else a[s]
+            for name, s in SPANS.items()
+        }
+        return cls(float(stamp), phase, **fields)
+
+    @classmethod
+    def of_message(cls, stamp: float, msg: Any) -> Target:
+        """The target of a lipm_msgs/WalkTarget message (read by attribute, per ``FIELDS``)."""
+        return cls.of_values(stamp, msg.support, [
+            v for name in VECTOR_FIELDS for v in _message_values(_KINDS[name], getattr(msg, name))
+        ])
 
     @classmethod
     def of_sample(cls, sample: Any) -> Target:
         """The target of one walk-generator sample (``lipm_walk_gen.pattern.PatternSample``,
         read by attribute: this package does not depend on the generator)."""
         return cls.of_values(sample.t, sample.support, [
-            *sample.com, *sample.com_velocity, *sample.com_acceleration, *sample.zmp,
-            *sample.left_foot.position, *sample.left_foot.quaternion,
-            *sample.right_foot.position, *sample.right_foot.quaternion,
-            *sample.base_orientation,
+            v for name in VECTOR_FIELDS for v in _sample_values(getattr(sample, name))
         ])
