@@ -9,20 +9,18 @@ ns), the middleware's reception time (rmw ``received_timestamp``: when Fast DDS 
 this process's reader, CLOCK_REALTIME, before this process's executor saw it) and its header
 stamp read straight from the CDR bytes (no Python deserialisation, so the probe adds little of
 its own to what it measures). It subscribes TOPIC best effort, as a 200 Hz consumer would: a
-reliable reader that had just joined was measured to hold every message of a 0.3 s window up
-to 330 ms in 7 of 21 runs, about 2.5 s after it appeared (in-order delivery waiting on
-the repair of a sample lost while matching); best effort counts a lost message as missing
-instead. It also keeps the ``/diagnostics`` statuses of node NAME and the
-arrival times of ``step_command`` (when the walk was commanded). It writes everything to
-OUT.json when it stops: SIGINT/SIGTERM, ``--until-idle`` seconds without a TOPIC message once
-some came, or ``--timeout``.
+reliable reader that has just joined can hold a burst of messages back for a long while
+(in-order delivery waits on the repair of a sample lost while matching), which would be measured as
+the node's latency; best effort counts a lost message as missing instead. It also keeps the
+``/diagnostics`` statuses of node NAME and the arrival times of ``step_command`` (when the walk
+was commanded). It writes everything to OUT.json when it stops: SIGINT/SIGTERM, ``--until-idle``
+seconds without a TOPIC message once some came, or ``--timeout``.
 
 ``publish-targets`` publishes WalkTargets of a walk from the walk generator core (strides and
-turn varying every step), as raw CDR bytes written as the walk generator node writes them, at
-``--rate`` on an absolute schedule, stamp k = origin + k / rate,
-and writes (stamp, CLOCK_MONOTONIC and CLOCK_REALTIME just before ``publish``) per message to
-OUT.json. CLOCK_MONOTONIC is one clock for all processes of the machine, so the two logs can be
-joined.
+turn varying every step), filled as the walk generator node fills them and serialised by rclpy
+beforehand, at ``--rate`` on an absolute schedule, stamp k = origin + k / rate, and writes
+(stamp, CLOCK_MONOTONIC and CLOCK_REALTIME just before ``publish``) per message to OUT.json.
+CLOCK_MONOTONIC is one clock for all processes of the machine, so the two logs can be joined.
 """
 
 from __future__ import annotations
@@ -34,6 +32,10 @@ import signal
 import sys
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from lipm_walk_gen.pattern import PatternSample
 
 
 def _stamp_ns(data: bytes) -> int:
@@ -44,7 +46,7 @@ def _stamp_ns(data: bytes) -> int:
     return sec * 1_000_000_000 + nanosec
 
 
-def _message_type(topic: str):
+def _message_type(topic: str) -> type:
     if topic == "joint_states":
         from sensor_msgs.msg import JointState
 
@@ -72,11 +74,11 @@ def record(args: argparse.Namespace) -> int:
     mono: list[int] = []
     real: list[int] = []
     stamps: list[int] = []
-    diagnostics: list[dict] = []
+    diagnostics: list[dict[str, object]] = []
     commands: list[int] = []
     received: list[int] = []
 
-    def on_message(data: bytes, info: dict) -> None:  # info: rmw's message info
+    def on_message(data: bytes, info: dict[str, int]) -> None:  # info: rmw's message info
         mono.append(time.monotonic_ns())
         real.append(time.time_ns())
         received.append(info["received_timestamp"])
@@ -100,7 +102,7 @@ def record(args: argparse.Namespace) -> int:
     node.create_subscription(StepCommand, "step_command", on_command, QoSProfile(depth=50))
     stop = {"now": False}
 
-    def on_signal(signum, frame) -> None:
+    def on_signal(signum: int, frame: object) -> None:
         stop["now"] = True
 
     signal.signal(signal.SIGINT, on_signal)
@@ -132,7 +134,7 @@ def record(args: argparse.Namespace) -> int:
     return 0
 
 
-def _walk_samples(seconds: float, rate: float):
+def _walk_samples(seconds: float, rate: float) -> list[PatternSample]:
     """Samples of a continuous walk from the core: a new command every step, never stopping."""
     from lipm_common.step_command import StepCommand
     from lipm_walk_gen.generator import WalkGenerator
@@ -140,7 +142,8 @@ def _walk_samples(seconds: float, rate: float):
 
     params = WalkParams.defaults().replace(rate=rate)
     gen = WalkGenerator(params)
-    samples, last = [], -1
+    samples: list[PatternSample] = []
+    last = -1
     for k in range(int(seconds * rate) + 1):
         t = k / rate
         step = int(t / params.step_period)

@@ -13,9 +13,9 @@ arrivals: in the probe's Python callback (CLOCK_MONOTONIC, one clock for every p
 machine; it includes the probe's own executor), and at the probe's DDS reader (the rmw
 ``received_timestamp``, against the publish time on CLOCK_REALTIME, which Fast DDS stamps
 with): what any subscriber, C++ or Python, gets before its own executor. The first 4 s are
-reported apart, as start-up: the first tick solves from the reference posture, and a reliable
-reader held every message of a 0.3 s window up to 330 ms about 2.5 s after it joined, in 7 of
-21 runs (see ``_ros_probe.py``, which now reads best effort). Also reported: JointStates
+reported apart, as start-up: the first tick solves from the reference posture, and readers
+that have just matched are still settling (see ``_ros_probe.py``, which reads best effort for
+that reason). Also reported: JointStates
 missing, and the node's own compute time from its ``/diagnostics`` (p50/p99/max per 1 s
 window). Figures depend on the machine and its load; they are reported, never asserted.
 """

@@ -31,4 +31,4 @@ def test_every_relative_link_leads_to_a_file(document: Path) -> None:
 def test_the_top_readme_is_short_and_names_both_test_commands() -> None:
     text = (REPO / "README.md").read_text()
     assert len(text.splitlines()) <= 200
-    assert "make test-unit" in text and "make test" in text
+    assert re.search(r"\bmake test-unit\b", text) and re.search(r"\bmake test\b(?!-)", text)

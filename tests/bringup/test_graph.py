@@ -68,6 +68,9 @@ def test_every_parameter_file_it_names_is_shipped() -> None:
 def test_unknown_arguments_and_substitutions_are_refused(tmp_path: Path) -> None:
     with pytest.raises(ValueError, match="unknown argument"):
         load_graph().resolve({"simulation": "true"})
+    with pytest.raises(ValueError, match="true or false"):
+        load_graph().resolve({"sim": "yes"})  # would silently mean false
+    assert "simulator" in _specs(sim="True")
     doc = yaml.safe_load(GRAPH_FILE.read_text())
     doc["nodes"][0]["parameters"].append({"x": "$(env HOME)"})
     path = tmp_path / "graph.yaml"

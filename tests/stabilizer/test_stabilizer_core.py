@@ -523,7 +523,7 @@ def test_stabilizer_moves_the_swing_sole_out_and_the_walk_with_it() -> None:
     seen = False
     for k in range(round(2.4 / DT)):
         t = walk.target(k * DT)
-        if t.support != 0:
+        if t.support != Support.DOUBLE:
             sign = Support(t.support).swing.sign
             # lean toward the swinging foot's side
             tilt = pin.exp3(np.array([-0.05 * sign, 0.0, 0.0]))
@@ -532,7 +532,7 @@ def test_stabilizer_moves_the_swing_sole_out_and_the_walk_with_it() -> None:
         stab.set_imu(t.stamp, _imu_quat(stab, tilt), np.zeros(3))
         out, ref = stab.update(t), plain.update(t)
         assert not ref.diagnostics["step_offset_left"].any()
-        if t.support == 2 and t.left_foot[0][2] > 0.02:  # the left foot in the air
+        if t.support == Support.RIGHT and t.left_foot[0][2] > 0.02:  # the left foot in the air
             offset = out.diagnostics["step_offset_left"]
             pin.framesForwardKinematics(m, data, full_q(out))
             sole = data.oMf[r.left_frame_full].translation

@@ -101,4 +101,4 @@ def test_swing_detour_is_the_four_round_fit_over_every_check_point(
     start, end, support = pose(x0, y0, yaw0), pose(x1, y1, yaw1), (0.5, -0.2, support_yaw)
     swing = SwingTrajectory(0.0, 0.7, start, end, support, float(sign), 0.05,
                             (L, W, P.min_foot_separation))
-    assert swing.detour == pytest.approx(_reference_detour(start, end, support, sign), abs=1e-9)
+    assert swing.detour == pytest.approx(_reference_detour(start, end, support, sign), abs=1e-12)

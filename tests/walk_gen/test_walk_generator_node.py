@@ -59,11 +59,10 @@ def _walk_for(ros, pub, seconds: float, **command) -> None:
 
 def test_pattern_clock_stamps_are_exact_and_never_repeat(ros, nodes):
     diagnostics = ros.subscribe(DiagnosticArray, "/diagnostics")
-    targets, _ = _start(ros, nodes)
-    ros.spin_for(2.0)
+    targets, proc = _start(ros, nodes)
+    assert ros.wait_for(lambda: len(targets) > 400, timeout=30.0), proc.output()
     stamps = np.array([_stamp_ns(m) for m in targets.messages])
     gaps = np.diff(stamps)
-    assert len(stamps) > 200
     assert np.all(gaps > 0), "a stamp repeated or went back"
     assert np.all(gaps % PERIOD_NS == 0), "stamps off the 5 ms pattern clock"
     # A late timer skips samples but never shifts the grid, and counts what it skipped.
@@ -185,6 +184,11 @@ def test_markers_show_soles_support_polygon_and_the_zmp_inside_it(ros, nodes):
     pub = ros.publisher(StepCommand, "step_command")
     assert ros.wait_for_subscriber(pub)
     _walk_for(ros, pub, 3.0, stride_x=0.2)
+
+    def polygons() -> int:
+        return sum(any(m.ns == "support_polygon" for m in a.markers) for a in markers.messages)
+
+    assert ros.wait_for(lambda: polygons() > 60, timeout=20.0), proc.output()
     namespaces = {m.ns for array in markers.messages for m in array.markers}
     assert {"placed", "planned", "support_polygon", "zmp", "com"} <= namespaces, namespaces
     checked = 0
@@ -196,4 +200,4 @@ def test_markers_show_soles_support_polygon_and_the_zmp_inside_it(ros, nodes):
             assert ring[0] == ring[-1] and len(ring) >= 5
             assert _inside((zmp.x, zmp.y), ring), (zmp, ring)
             checked += 1
-    assert checked > 40, proc.output()  # 20 Hz over the walk
+    assert checked > 60, proc.output()

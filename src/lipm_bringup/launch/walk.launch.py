@@ -16,7 +16,6 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-import yaml
 from ament_index_python.packages import PackageNotFoundError, get_package_prefix
 from launch import Condition, LaunchContext, LaunchDescription
 from launch.actions import DeclareLaunchArgument
@@ -36,6 +35,8 @@ from launch_ros.actions import Node
 from launch_ros.parameter_descriptions import ParameterValue
 from launch_ros.substitutions import FindPackageShare
 
+from lipm_bringup.graph import Argument, load_graph
+
 CONFIG = Path(__file__).resolve().parents[1] / "config"
 TALOS_URDF = ("robots", "talos_data", "robots", "talos_reduced.urdf")  # in example-robot-data
 
@@ -50,18 +51,17 @@ ARGUMENTS = {
 }
 
 
-def _switch(name: str, graph_arguments: dict[str, Any]) -> Any:
+def _switch(name: str, graph_arguments: dict[str, Argument]) -> Any:
     """The substitution that is 'true' when argument ``name`` holds (see walk_graph.yaml)."""
     value = LaunchConfiguration(name)
-    default = str(graph_arguments[name]["default"]).lower()
-    return value if default in ("true", "false") else NotEqualsSubstitution(value, "")
+    return value if graph_arguments[name].is_switch else NotEqualsSubstitution(value, "")
 
 
 def _value(value: Any) -> Any:
     return parse_substitution(value) if isinstance(value, str) else value
 
 
-def _walk_node(node: dict[str, Any], arguments: dict[str, Any]) -> Node:
+def _walk_node(node: dict[str, Any], arguments: dict[str, Argument]) -> Node:
     parameters: list[Any] = []
     for entry in node.get("parameters", []):
         if isinstance(entry, str):
@@ -79,30 +79,34 @@ def _walk_node(node: dict[str, Any], arguments: dict[str, Any]) -> Node:
                 parameters=parameters, remappings=remappings, condition=condition)
 
 
-def _installed(package: str, wanted: Any) -> Condition:
-    """True when ``wanted`` is and ``package`` is installed; a missing package is logged."""
+def _installed(wanted: Any, package: str, *needs: str) -> Condition:
+    """True when ``wanted`` is and ``package`` and what it ``needs`` are installed; a missing
+    package is logged."""
     enabled = IfCondition(wanted)
 
     def predicate(context: LaunchContext) -> bool:
         if not enabled.evaluate(context):
             return False
-        try:
-            get_package_prefix(package)
-        except PackageNotFoundError:
-            get_logger("walk.launch").warning(f"{package} is not installed: not started")
-            return False
-        return True
+        missing = []
+        for name in (package, *needs):
+            try:
+                get_package_prefix(name)
+            except PackageNotFoundError:
+                missing.append(name)
+        if missing:
+            get_logger("walk.launch").warning(
+                f"{package} not started: {', '.join(missing)} not installed")
+        return not missing
 
     return Condition(predicate=predicate)
 
 
 def generate_launch_description() -> LaunchDescription:
-    graph = yaml.safe_load((CONFIG / "walk_graph.yaml").read_text())
-    arguments = graph["arguments"]
+    graph = load_graph(CONFIG / "walk_graph.yaml")
+    arguments = graph.arguments
     declared = [
-        DeclareLaunchArgument(name, default_value=str(spec["default"]),
-                              description=" ".join(str(spec["description"]).split()))
-        for name, spec in arguments.items()
+        DeclareLaunchArgument(a.name, default_value=a.default, description=a.description)
+        for a in arguments.values()
     ] + [DeclareLaunchArgument(name, default_value=default, description=description)
          for name, (default, description) in ARGUMENTS.items()]
     sim_time = {"use_sim_time": LaunchConfiguration("sim")}
@@ -110,18 +114,18 @@ def generate_launch_description() -> LaunchDescription:
     others = [
         Node(package="joy", executable=LaunchConfiguration("joy_executable"),
              parameters=[sim_time],
-             condition=_installed("joy", AndSubstitution(
+             condition=_installed(AndSubstitution(
                  LaunchConfiguration("use_joy"),
-                 NotSubstitution(_switch("scenario", arguments))))),
+                 NotSubstitution(_switch("scenario", arguments))), "joy")),
         Node(package="robot_state_publisher", executable="robot_state_publisher",
              parameters=[sim_time, {"robot_description": ParameterValue(FileContent(urdf),
                                                                          value_type=str)}],
-             condition=_installed("robot_state_publisher",
-                                  LaunchConfiguration("use_robot_state_publisher"))),
+             condition=_installed(LaunchConfiguration("use_robot_state_publisher"),
+                                  "robot_state_publisher", "example-robot-data")),
         Node(package="rviz2", executable="rviz2", parameters=[sim_time],
              arguments=["-d", str(CONFIG / "walk.rviz")],
-             condition=_installed("rviz2", LaunchConfiguration("use_rviz"))),
+             condition=_installed(LaunchConfiguration("use_rviz"), "rviz2")),
     ]
     return LaunchDescription(
-        declared + [_walk_node(node, arguments) for node in graph["nodes"]] + others
+        declared + [_walk_node(node, arguments) for node in graph.nodes] + others
     )

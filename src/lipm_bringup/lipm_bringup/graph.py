@@ -1,9 +1,9 @@
 """The walk's node graph (``config/walk_graph.yaml``) as the command lines of its executables.
 
-``launch/walk.launch.py`` reads the same file with ROS 2's launch; this module is how
-``walk_demo`` reads it where ``launch`` may be absent (a workspace without a ROS install). It
-knows the two substitutions the file uses, ``$(var NAME)`` and ``$(find-pkg-share PACKAGE)``, and
-refuses any other.
+``launch/walk.launch.py`` loads the file with ``load_graph`` and leaves its substitutions to ROS
+2's launch; ``Graph.resolve`` is how ``walk_demo`` expands them where ``launch`` may be absent (a
+workspace without a ROS install). It knows the two substitutions the file uses, ``$(var NAME)``
+and ``$(find-pkg-share PACKAGE)``, and refuses any other.
 """
 
 from __future__ import annotations
@@ -77,6 +77,9 @@ class Graph:
         if unknown:
             raise ValueError(f"unknown argument(s) of the walk graph: {', '.join(unknown)}")
         args = {name: values.get(name, a.default) for name, a in self.arguments.items()}
+        for name, value in args.items():
+            if self.arguments[name].is_switch and value.lower() not in _SWITCH_VALUES:
+                raise ValueError(f"argument {name} is true or false, not {value!r}")
 
         def text(value: Any) -> str:
             return _substitute(_scalar(value), args, share)

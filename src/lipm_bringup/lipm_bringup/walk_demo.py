@@ -330,7 +330,8 @@ def _parser() -> argparse.ArgumentParser:
                         help="with --sim: simulated seconds per wall-clock second (the nodes "
                         "run on the simulated clock; default: %(default)s)")
     parser.add_argument("--domain-id", type=int, default=None,
-                        help="ROS_DOMAIN_ID (default: one of 1..99 picked from the PID)")
+                        help="ROS_DOMAIN_ID, 0..232 (default: one of "
+                        f"{DOMAIN_IDS[0]}..{DOMAIN_IDS[-1]} picked from the PID)")
     return parser
 
 
@@ -339,6 +340,8 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     if args.real_time_factor <= 0.0:
         parser.error("--real-time-factor must be positive")
+    if args.domain_id is not None and not 0 <= args.domain_id <= 232:
+        parser.error("--domain-id must be in 0..232 (the ROS 2 domain ids)")
     scenario = scenario_path(args.scenario).resolve()
     try:
         duration = load_scenario(scenario).duration

@@ -41,19 +41,17 @@ class Support(IntEnum):
 
     @staticmethod
     def of(side: Side) -> Support:
-        """Single support on ``side``."""
-        return Support.LEFT if side is Side.LEFT else Support.RIGHT
+        """Single support on ``side`` (the same number on the wire)."""
+        return Support(int(side))
 
     def carries(self, side: Side) -> bool:
         """Whether ``side``'s foot is on the ground in this phase."""
-        return self is Support.DOUBLE or self.value == side.value
+        return self is Support.DOUBLE or int(self) == int(side)
 
     @property
     def swing(self) -> Side | None:
         """The foot in the air: the other one in single support, None in double support."""
-        if self is Support.DOUBLE:
-            return None
-        return Side.RIGHT if self is Support.LEFT else Side.LEFT
+        return None if self is Support.DOUBLE else Side(int(self)).other
 
 
 SIDES = (Side.LEFT, Side.RIGHT)

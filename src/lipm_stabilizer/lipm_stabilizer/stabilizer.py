@@ -1,12 +1,15 @@
 """Per-tick stabilizer pipeline (paper 4.2): feedback -> corrected targets -> IK -> torques.
 
 ``Stabilizer.update`` takes one walk-target sample and returns the whole-body joint command, in
-stages: what the sensors say (``_sense``), the two feedback laws and push recovery by stepping
-(``_adjusted_plan``), the sole and CoM targets they give (``_foot_targets``), the IK, the
-joint rates, the feed-forward torques. Sensor data (``set_imu``, ``set_wrench``) is optional:
-without it, or when it is older than ``sensor_timeout`` at the target's stamp, the feedback
-states relax to zero and the output is the pure feed-forward IK (exactly so when no sensor data
-ever arrived).
+stages: what the sensors say (``_sense``); the two feedback laws (body inclination, ZMP);
+push recovery by stepping, which moves the plan under the robot (``_adjusted_plan``); the sole
+targets, tilted by the inclination correction where they are in contact (``_ramp_contacts``,
+``_foot_targets``) and the CoM target shifted by the ZMP feedback; the IK; the joint rates
+(``_rates``); the feed-forward torques; what the node reports (``_diagnostics``).
+
+Sensor data (``set_imu``, ``set_wrench``) is optional: without it, or when it is older than
+``sensor_timeout`` at the target's stamp, the feedback states relax to zero and the output is
+the pure feed-forward IK (exactly so when no sensor data ever arrived).
 """
 
 from __future__ import annotations
@@ -277,15 +280,20 @@ class Stabilizer:
             steps,
         )
 
-    def _foot_targets(
-        self, target: Target, plan: _Plan, theta: np.ndarray, dt: float
-    ) -> list[pin.SE3]:
-        """Sole targets at the plan's positions, the contacting ones rotated about the plan's
-        ZMP by the inclination correction theta (ramped in and out over contact changes)."""
+    def _ramp_contacts(self, support: Support, dt: float) -> list[float]:
+        """Each sole's share of the inclination correction: 1 in contact, 0 in the air, ramped
+        over the correction's time constant so that a contact change does not jerk the foot."""
         ramp = dt / self.params.inclination_time_constant
         weights = self._contact
-        for i, contact in enumerate(_CONTACT[target.support]):
+        for i, contact in enumerate(_CONTACT[support]):
             weights[i] += min(max(contact - weights[i], -ramp), ramp)
+        return weights
+
+    def _foot_targets(
+        self, target: Target, plan: _Plan, theta: np.ndarray, weights: list[float]
+    ) -> list[pin.SE3]:
+        """Sole targets at the plan's positions, each rotated about the plan's ZMP by its
+        ``weights`` share of the inclination correction theta."""
         feet = []
         quats = (target.left_foot[1], target.right_foot[1])
         tilted = bool(theta.any())
@@ -317,7 +325,8 @@ class Stabilizer:
         theta = self._inclination.update(sensed.tilt, sensed.tilt_rate, dt)
         offset = self._zmp.update(sensed.zmp_error, sensed.tilt, height, dt)
         plan = self._adjusted_plan(target, sensed, height, dt)
-        left, right = self._foot_targets(target, plan, theta, dt)
+        weights = self._ramp_contacts(target.support, dt)
+        left, right = self._foot_targets(target, plan, theta, weights)
         com, com_acc = plan.com, target.com_acceleration
         if offset.any():
             com = com + np.array([offset[0], offset[1], 0.0])

@@ -181,9 +181,11 @@ class StabilizerNode(Node):
             return
         out = self._core.update(target)
         base_listened = self._pub_base.get_subscription_count() > 0  # the rest costs only then
-        zmp_listened = out.measured_zmp is not None and self._pub_zmp.get_subscription_count() > 0
+        measured_zmp = out.measured_zmp
+        if measured_zmp is not None and self._pub_zmp.get_subscription_count() == 0:
+            measured_zmp = None
         header = None
-        if not self._raw_joints or base_listened or zmp_listened:
+        if not self._raw_joints or base_listened or measured_zmp is not None:
             header = _header(stamp, frame_id)
         if self._raw_joints:
             self._pub_joints.publish(self._writer.write(stamp, frame_id, out.q, out.v, out.tau))
@@ -201,10 +203,10 @@ class StabilizerNode(Node):
             o = base.pose.orientation
             o.x, o.y, o.z, o.w = out.base_orientation.tolist()
             self._pub_base.publish(base)
-        if zmp_listened and out.measured_zmp is not None:
+        if measured_zmp is not None:
             zmp = self._zmp
             zmp.header = header
-            _set_xyz(zmp.point, out.measured_zmp)
+            _set_xyz(zmp.point, measured_zmp)
             self._pub_zmp.publish(zmp)
         self._last_diagnostics = out.diagnostics
         self._stats.tick(arrival, time.perf_counter() - began)

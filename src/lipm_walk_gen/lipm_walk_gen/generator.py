@@ -30,7 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from lipm_common.sides import Side, Support
-from lipm_common.step_command import StepCommand
+from lipm_common.step_command import STOP, StepCommand
 from lipm_walk_gen.foot_placement import State, StepTiming, foothold, periodic_end_states
 from lipm_walk_gen.lipm import PlanarMotion
 from lipm_walk_gen.params import WalkParams
@@ -90,7 +90,7 @@ class WalkGenerator:
         self.plane = ConstraintPlane(params.plane_slope_x, params.plane_slope_y, params.com_height)
         self.rejected_commands = 0
         self.clamped_commands = 0
-        self._command = StepCommand(walk=False)
+        self._command = STOP
         self._desired: tuple[StepCommand, dict[Side, State]] | None = None
         half = 0.5 * params.step_width
         self._feet: dict[Side, Pose2] = {Side.LEFT: (0.0, half, 0.0), Side.RIGHT: (0.0, -half, 0.0)}

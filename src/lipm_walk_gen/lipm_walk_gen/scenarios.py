@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from lipm_common.step_command import StepCommand
+from lipm_common.step_command import STOP, StepCommand
 from lipm_walk_gen.generator import WalkGenerator
 from lipm_walk_gen.params import WalkParams
 from lipm_walk_gen.pattern import PatternSample
@@ -53,7 +53,7 @@ def per_step_commands(
     half = 0.5 * params.step_period
     timed = [(start if k == 0 else fix_time(params, k, start) - half, c) for k, c in
              enumerate(steps)]
-    timed.append((fix_time(params, len(steps), start) - half, StepCommand(walk=False)))
+    timed.append((fix_time(params, len(steps), start) - half, STOP))
     return tuple(timed)
 
 

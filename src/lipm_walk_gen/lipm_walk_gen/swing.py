@@ -9,8 +9,9 @@ With tau = (t - t0) / T_s in [0, 1]:
 - if the straight path would bring the sole closer than the allowed separation to the support
   sole (turning, crossing back to side-by-side), a lateral detour b 64 tau^3 (1 - tau)^3 along
   the support foot's outward axis is added (flat at both ends like the height, so lift-off and
-  touch-down stay at rest), b the smallest amplitude that restores the
-  separation at every checked instant (plus a small margin mid-swing for the instants between).
+  touch-down stay at rest); b is grown, in up to four rounds, by the largest shortfall of
+  separation at the checked instants (over the bump there), plus a small margin mid-swing for
+  the instants between.
   It is fitted on first use, i.e. at lift-off: the touch-down tick that plans the swing (and
   fixes the next foothold) does not carry it.
 """
@@ -52,24 +53,25 @@ def _bump[T: (float, np.ndarray)](tau: T) -> T:
 
 # The inner check points (bump > 1e-3: the detour can act there): blend and bump values.
 _INNER_TAU = _CHECKS[_bump(_CHECKS) > 1e-3]
-_INNER_FLOATS = tuple(
+_INNER_POINTS = tuple(
     zip(_blend(_INNER_TAU).tolist(), _bump(_INNER_TAU).tolist(), strict=True)
 )
-_INNER_S_FIRST, _INNER_S_LAST = _INNER_FLOATS[0][0], _INNER_FLOATS[-1][0]
+_INNER_S_FIRST, _INNER_S_LAST = _INNER_POINTS[0][0], _INNER_POINTS[-1][0]
 
 
 @lru_cache(maxsize=8)
 def _checks(separation: float) -> tuple[tuple[float, float, float], ...]:
     """(blend, bump, separation + margin) at each inner point: the margin fades in like the
     detour (DETOUR_MARGIN x bump)."""
-    return tuple((s, bump, separation + DETOUR_MARGIN * bump) for s, bump in _INNER_FLOATS)
+    return tuple((s, bump, separation + DETOUR_MARGIN * bump) for s, bump in _INNER_POINTS)
 
 
 class SwingTrajectory:
     """The swing foot from ``start`` to ``end`` over [t0, t0 + duration] beside ``support``."""
 
     __slots__ = (
-        "_detour", "_dyaw", "_outward", "_unfitted", "duration", "end", "height", "start", "t0"
+        "_detour", "_dyaw", "_outward", "_side", "_unfitted", "duration", "end", "height",
+        "start", "t0",
     )
 
     def __init__(
@@ -87,6 +89,7 @@ class SwingTrajectory:
         self.t0, self.duration, self.start, self.end, self.height = t0, duration, start, end, height
         self._dyaw = wrap_angle(end[2] - start[2])
         yaw = support[2]
+        self._side = side_sign
         self._outward = (-math.sin(yaw) * side_sign, math.cos(yaw) * side_sign)
         self._detour = 0.0
         self._unfitted: tuple[Pose2, tuple[float, float, float]] | None = (support, foot)
@@ -154,7 +157,7 @@ class SwingTrajectory:
         detour is +v; the lateral reach (L/2)|sin psi| + (W/2)(1 + |cos psi|) is how far beyond
         v the two soles extend toward each other across the support sole's side."""
         c, s = math.cos(support[2]), math.sin(support[2])
-        side = self._outward[0] * -s + self._outward[1] * c  # +1 left swing foot, -1 right
+        side = self._side
         points = []
         for blend, bump, need in _checks(separation):
             x, y, yaw = self._path(blend, 0.0)
@@ -180,7 +183,7 @@ class SwingTrajectory:
         smallest at the first or last inner point; the margin is at most DETOUR_MARGIN.
         """
         c, s = math.cos(support[2]), math.sin(support[2])
-        side = self._outward[0] * -s + self._outward[1] * c  # +1 left swing foot, -1 right
+        side = self._side
         rx0, ry0 = self.start[0] - support[0], self.start[1] - support[1]
         rx1, ry1 = self.end[0] - support[0], self.end[1] - support[1]
         v0, v1 = side * (c * ry0 - s * rx0), side * (c * ry1 - s * rx1)

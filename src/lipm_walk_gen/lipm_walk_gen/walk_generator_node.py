@@ -27,6 +27,7 @@ from lipm_common.diagnostics import OK, WARN, diagnostic_array
 from lipm_common.node_main import run
 from lipm_common.param_spec import Value
 from lipm_common.ros_params import ParameterBinding
+from lipm_common.step_command import STOP
 from lipm_common.step_command import StepCommand as CoreCommand
 from lipm_common.tick_stats import TickStats
 from lipm_walk_gen.generator import WalkGenerator
@@ -126,7 +127,7 @@ class WalkGeneratorNode(Node):
         timeout = self._binding.params.command_timeout
         if (now - self._last_command).nanoseconds * 1e-9 > timeout:
             self._timed_out = True
-            self._gen.set_command(CoreCommand(False, 0.0, 0.0, 0.0))
+            self._gen.set_command(STOP)
             self.get_logger().warn(f"no command for {timeout:g} s: stopping the walk")
 
     # --- the 200 Hz tick -------------------------------------------------------------------
