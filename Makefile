@@ -21,7 +21,7 @@ test: setup
 	@$(IN_ENV) python -m pytest $(PYTEST_ARGS)
 
 test-unit: setup
-	@$(IN_ENV) python -m pytest -m unit $(PYTEST_ARGS)
+	@$(IN_ENV) python -m pytest -m unit -n auto $(PYTEST_ARGS)
 
 lint: setup
 	@$(IN_ENV) ruff check src tests bench scripts && mypy
