@@ -16,7 +16,6 @@ from lipm_walk_gen.foot_placement import (
     periodic_end_states,
     periodic_lateral,
     periodic_sagittal,
-    step_map,
 )
 from lipm_walk_gen.lipm import support_transition
 
@@ -89,10 +88,21 @@ def test_periodic_closed_forms_match_the_two_step_fixed_point() -> None:
     assert s_right == pytest.approx([big_x, big_y, big_v, speed], abs=1e-12)
 
 
+def _one_step(state: tuple[float, ...], step: tuple[float, float, float]) -> list[float]:
+    """The end-of-single-support state after one step, written out: double support at constant
+    velocity (eq. 18), the next foothold's frame (3.3), single support about it (eq. 16)."""
+    x, y, vx, vy = state
+    dx, dy, dyaw = step
+    x, y = x + vx * FIG5.double_support - dx, y + vy * FIG5.double_support - dy
+    c, s = math.cos(dyaw), math.sin(dyaw)
+    x, y, vx, vy = c * x + s * y, -s * x + c * y, c * vx + s * vy, -s * vx + c * vy
+    ch, sh, t_c = FIG5.c, FIG5.s, FIG5.t_c
+    return [ch * x + t_c * sh * vx, ch * y + t_c * sh * vy,
+            sh / t_c * x + ch * vx, sh / t_c * y + ch * vy]
+
+
 def test_two_step_fixed_point_is_periodic_when_turning_sideways() -> None:
     step_a, step_b = (0.05, 0.33, 0.3), (0.02, -0.19, 0.3)
     s_a, s_b = periodic_end_states(step_a, step_b, FIG5)
-    m_a, c_a = step_map(step_a, FIG5)
-    m_b, c_b = step_map(step_b, FIG5)
-    assert m_b @ s_a + c_b == pytest.approx(s_b, abs=1e-12)
-    assert m_a @ s_b + c_a == pytest.approx(s_a, abs=1e-12)
+    assert _one_step(s_a, step_b) == pytest.approx(s_b, abs=1e-12)
+    assert _one_step(s_b, step_a) == pytest.approx(s_a, abs=1e-12)

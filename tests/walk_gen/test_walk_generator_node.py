@@ -186,12 +186,12 @@ def test_markers_show_soles_support_polygon_and_the_zmp_inside_it(ros, nodes):
     _walk_for(ros, pub, 3.0, stride_x=0.2)
 
     def polygons() -> int:
-        return sum(any(m.ns == "support_polygon" for m in a.markers) for a in markers.messages)
+        return sum(any(m.ns == "support_polygon" and m.action == Marker.ADD for m in a.markers)
+                   for a in markers.messages)
 
     assert ros.wait_for(lambda: polygons() > 60, timeout=20.0), proc.output()
     namespaces = {m.ns for array in markers.messages for m in array.markers}
     assert {"placed", "planned", "support_polygon", "zmp", "com"} <= namespaces, namespaces
-    checked = 0
     for array in markers.messages:
         by_ns = {m.ns: m for m in array.markers if m.action == Marker.ADD}
         if "support_polygon" in by_ns:
@@ -199,5 +199,3 @@ def test_markers_show_soles_support_polygon_and_the_zmp_inside_it(ros, nodes):
             zmp = by_ns["zmp"].pose.position
             assert ring[0] == ring[-1] and len(ring) >= 5
             assert _inside((zmp.x, zmp.y), ring), (zmp, ring)
-            checked += 1
-    assert checked > 60, proc.output()

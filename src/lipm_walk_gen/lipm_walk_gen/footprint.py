@@ -3,7 +3,8 @@
 A sole is a foot_length x foot_width rectangle centred on the ankle's ground projection and
 turned by the foot's yaw (Talos: the sole box sits under the ankle). The array functions are
 vectorised over leading axes, for the checks of every sample of a walk; ``rectangle_gap``,
-``separation_lower_bound`` and ``lateral_clearance`` work on plain floats, for the 200 Hz path.
+``relative_separation_bound`` and ``lateral_clearance`` work on plain floats, for the swing
+fit.
 """
 
 from __future__ import annotations

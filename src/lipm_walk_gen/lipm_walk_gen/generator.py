@@ -75,7 +75,6 @@ class _Phase:
     motion: PlanarMotion
     support: Support
     swing: SwingTrajectory | None = None
-    swing_side: Side = Side.LEFT
 
 
 class WalkGenerator:
@@ -185,7 +184,7 @@ class WalkGenerator:
         left, right = self._foot_poses[Side.LEFT], self._foot_poses[Side.RIGHT]
         if phase.swing is not None:
             swing = self._swing_pose(phase.swing, t)
-            if phase.swing_side == Side.LEFT:
+            if phase.support.swing is Side.LEFT:
                 left = swing
             else:
                 right = swing
@@ -264,7 +263,7 @@ class WalkGenerator:
             swing_side.sign, params.swing_height,
             (params.foot_length, params.foot_width, params.min_foot_separation),
         )
-        self._queue.append(_Phase(motion, Support.of(support_side), swing, swing_side))
+        self._queue.append(_Phase(motion, Support.of(support_side), swing))
         self._next_footstep = self._footstep(target)
 
     def _fix_next(self, motion: PlanarMotion, support: Pose2, side: Side, touchdown: float) -> None:

@@ -20,14 +20,9 @@ from lipm_walk_gen.pattern import FootPose, Footstep, PatternSample
 Vector = Sequence[float] | np.ndarray
 
 
-def stamp_parts(origin_ns: int, t: float) -> tuple[int, int]:
-    """(sec, nanosec) of the stamp of pattern time ``t``."""
-    return divmod(origin_ns + round(t * 1e9), 1_000_000_000)
-
-
 def pattern_stamp(origin_ns: int, t: float) -> TimeMsg:
     """The stamp of pattern time ``t``."""
-    sec, nanosec = stamp_parts(origin_ns, t)
+    sec, nanosec = divmod(origin_ns + round(t * 1e9), 1_000_000_000)
     return TimeMsg(sec=sec, nanosec=nanosec)
 
 

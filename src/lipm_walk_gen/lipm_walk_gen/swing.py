@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import math
 from functools import lru_cache
+from typing import NamedTuple
 
 import numpy as np
 
@@ -64,6 +65,20 @@ def _checks(separation: float) -> tuple[tuple[float, float, float], ...]:
     """(blend, bump, separation + margin) at each inner point: the margin fades in like the
     detour (DETOUR_MARGIN x bump)."""
     return tuple((s, bump, separation + DETOUR_MARGIN * bump) for s, bump in _INNER_POINTS)
+
+
+class _CheckPoint(NamedTuple):
+    """An inner check point of the straight path in the support sole's frame, mirrored so that
+    the detour is +v."""
+
+    bump: float
+    need: float  # separation + margin
+    u: float
+    v: float
+    psi: float  # relative yaw
+    cos: float
+    sin: float
+    clear: float  # lateral_clearance: beyond this v the point keeps the separation
 
 
 class SwingTrajectory:
@@ -132,13 +147,13 @@ class SwingTrajectory:
         for _ in range(4):
             # Clear across the support sole's side by a margin, a point stays clear: the
             # detour moves it further out.
-            points = [p for p in points if p[3] + self._detour * p[0] - p[7] < p[1]]
+            points = [p for p in points if p.v + self._detour * p.bump < p.clear]
             candidates = []
-            for bump, need, u, v, psi, c, s, _ in points:
-                v += self._detour * bump
-                bound = relative_separation_bound(u, v, c, s, length, width)
-                if bound < need:
-                    candidates.append(((need - bound) / bump, u, v, psi, bump, need))
+            for p in points:
+                v = p.v + self._detour * p.bump
+                bound = relative_separation_bound(p.u, v, p.cos, p.sin, length, width)
+                if bound < p.need:
+                    candidates.append(((p.need - bound) / p.bump, p.u, v, p.psi, p.bump, p.need))
             grow = 0.0
             for most, u, v, psi, bump, need in sorted(candidates, reverse=True):
                 if most <= grow:
@@ -151,11 +166,8 @@ class SwingTrajectory:
 
     def _points_alongside(
         self, support: Pose2, separation: float, length: float, width: float
-    ) -> list[tuple[float, float, float, float, float, float, float, float]]:
-        """(bump, separation + margin, u, v, psi, cos psi, sin psi, lateral reach) of each inner
-        check point of the straight path, in the support sole's frame mirrored so that the
-        detour is +v; the lateral reach (L/2)|sin psi| + (W/2)(1 + |cos psi|) is how far beyond
-        v the two soles extend toward each other across the support sole's side."""
+    ) -> list[_CheckPoint]:
+        """The inner check points of the straight path."""
         c, s = math.cos(support[2]), math.sin(support[2])
         side = self._side
         points = []
@@ -163,10 +175,9 @@ class SwingTrajectory:
             x, y, yaw = self._path(blend, 0.0)
             dx, dy = x - support[0], y - support[1]
             psi = side * (yaw - support[2])
-            cp, sp = math.cos(psi), math.sin(psi)
-            reach = 0.5 * (length * abs(sp) + width * (1.0 + abs(cp)))
-            points.append((bump, need, c * dx + s * dy, side * (c * dy - s * dx), psi, cp, sp,
-                           reach))
+            points.append(_CheckPoint(
+                bump, need, c * dx + s * dy, side * (c * dy - s * dx), psi, math.cos(psi),
+                math.sin(psi), lateral_clearance(psi, length, width, need)))
         return points
 
     def _clear_alongside(

@@ -153,8 +153,8 @@ class WalkGeneratorNode(Node):
         if self._pub_zmp.get_subscription_count() > 0:
             self._pub_zmp.publish(PointStamped(header=header, point=point(sample.zmp)))
         if self._plan_changed(sample):
-            self._publish_footsteps(header, sample)
-        if k % self._marker_every == 0 and self._pub_markers.get_subscription_count() > 0:
+            self._publish_footsteps(header, sample)  # with the support markers
+        elif k % self._marker_every == 0 and self._pub_markers.get_subscription_count() > 0:
             support = support_markers(header, sample, self._binding.params)
             self._pub_markers.publish(MarkerArray(markers=support))
         self._stats.tick(now.nanoseconds * 1e-9, time.perf_counter() - began)
