@@ -178,7 +178,8 @@ def publish_targets(args: argparse.Namespace) -> int:
         return 1
     time.sleep(0.5)  # let discovery settle on both sides
     origin = time.time_ns()
-    # serialised beforehand (the bytes rclpy would publish), so that publishing costs the same
+    # serialised beforehand (the bytes rclpy would publish): each publish then costs the same,
+    # which keeps the schedule exact
     messages = [serialize_message(fill_walk_target(
         WalkTarget(), Header(stamp=pattern_stamp(origin, s.t), frame_id="odom"), s, origin))
         for s in samples]

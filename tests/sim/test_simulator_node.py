@@ -1,9 +1,11 @@
-"""simulator through ROS: /clock on the publishing period, sensors in the stabilizer's frames,
-a joint_command moves the robot, a bad one is rejected and counted."""
+"""simulator through ROS: /clock on the publishing period and never ahead of real_time_factor,
+sensors in the stabilizer's frames, a joint_command moves the robot, a bad one is rejected and
+counted."""
 
 from __future__ import annotations
 
 import itertools
+import time
 
 import pytest
 from diagnostic_msgs.msg import DiagnosticArray
@@ -12,6 +14,9 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu, JointState
 
 pytestmark = [pytest.mark.ros, pytest.mark.sim]
+
+
+RTF = 0.5
 
 
 def _seconds(stamp) -> float:
@@ -24,12 +29,15 @@ def test_clock_sensors_and_commands(ros, nodes):
     imu = ros.subscribe(Imu, "imu")
     wrenches = {s: ros.subscribe(WrenchStamped, f"{s}_foot_wrench") for s in ("left", "right")}
     diagnostics = ros.subscribe(DiagnosticArray, "/diagnostics")
-    proc = nodes.start("lipm_sim", "simulator")
+    launched = time.monotonic()
+    proc = nodes.start("lipm_sim", "simulator", ros_args=("-p", f"real_time_factor:={RTF}"))
     assert ros.wait_for(lambda: len(clock) >= 20, timeout=30.0), proc.output()
     clock.clear()
     ros.spin_for(1.0)
     ticks = [_seconds(m.clock) for m in clock.messages]
     assert all(abs(b - a - 0.005) < 1e-6 for a, b in itertools.pairwise(ticks))
+    # Paced on the wall clock from its start: never ahead of it (late is allowed: a slow machine).
+    assert ticks[-1] <= RTF * (time.monotonic() - launched) + 0.005
 
     assert imu.messages[-1].header.frame_id == "imu_link"
     weight = 0.0

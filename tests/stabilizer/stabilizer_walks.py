@@ -13,12 +13,13 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+import pinocchio as pin
 from scipy.interpolate import CubicSpline
 
 from lipm_stabilizer.walk_target import Target
 from lipm_walk_gen.params import WalkParams
 
-GRAVITY = WalkParams.defaults().gravity
+GRAVITY = float(np.linalg.norm(pin.Model().gravity.linear))  # the robot model's, as the stabilizer
 DT = 0.005
 
 

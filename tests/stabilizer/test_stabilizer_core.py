@@ -202,7 +202,7 @@ def test_compiled_kernels_refuse_models_and_settings_they_cannot_use() -> None:
     robot = make().robot
     m = robot.reduced
     settings = (1e-3, 1e-6, 1e-2, 1, 10)
-    good = (robot.left.frame_id, robot.right.frame_id, robot.q_ref_reduced, np.ones(m.nv),
+    good = (robot.left_frame_reduced, robot.right_frame_reduced, robot.q_ref_reduced, np.ones(m.nv),
             np.ones(18))
     _native.WholeBodyIK(m, m.createData(), *good, *settings)
     with pytest.raises(ValueError, match="1-DoF"):
@@ -524,7 +524,7 @@ def test_stabilizer_moves_the_swing_sole_out_and_the_walk_with_it() -> None:
     for k in range(round(2.4 / DT)):
         t = walk.target(k * DT)
         if t.support != Support.DOUBLE:
-            sign = Support(t.support).swing.sign
+            sign = t.support.swing.sign
             # lean toward the swinging foot's side
             tilt = pin.exp3(np.array([-0.05 * sign, 0.0, 0.0]))
         else:

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import dataclasses
-import itertools
 import math
 
 import numpy as np
@@ -34,9 +33,6 @@ def test_the_table_is_the_message() -> None:
 def test_target_holds_the_vector_fields_in_message_order() -> None:
     names = [f.name for f in dataclasses.fields(Target)]
     assert names == ["stamp", "support", *VECTOR_FIELDS]
-    spans = list(SPANS.values())
-    assert spans[0].start == 0 and spans[-1].stop == SIZE
-    assert all(a.stop == b.start for a, b in itertools.pairwise(spans))
 
 
 def test_of_values_places_every_number_and_normalises_quaternions() -> None:

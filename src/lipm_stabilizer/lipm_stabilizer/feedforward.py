@@ -51,9 +51,9 @@ def load_shares(
     support: Support, zmp: np.ndarray, left: np.ndarray, right: np.ndarray
 ) -> tuple[float, float]:
     """Fraction of the load on the left and on the right foot."""
-    if support is Support.LEFT:
+    if support == Support.LEFT:
         return 1.0, 0.0
-    if support is Support.RIGHT:
+    if support == Support.RIGHT:
         return 0.0, 1.0
     share = left_share(zmp, left, right)
     return share, 1.0 - share

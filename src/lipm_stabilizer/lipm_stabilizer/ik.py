@@ -65,7 +65,8 @@ class WholeBodyIK:
         weights[12:15] = settings.com_weight
         weights[15:18] = settings.base_orientation_weight
         self._kernel = _native.WholeBodyIK(
-            m, m.createData(), robot.left.frame_id, robot.right.frame_id, robot.q_ref_reduced,
+            m, m.createData(), robot.left_frame_reduced, robot.right_frame_reduced,
+            robot.q_ref_reduced,
             velocity_limit, weights, settings.damping, settings.tolerance,
             settings.unreachable_threshold, settings.max_iterations, settings.initial_iterations,
         )

@@ -64,13 +64,6 @@ def resolve_robot_files(robot: str, urdf_path: str, srdf_path: str) -> tuple[Pat
 
 
 @dataclass(frozen=True)
-class Leg:
-    """One leg in the reduced (IK) model: six 1-DoF joints from the base to its sole frame."""
-
-    frame_id: int  # sole frame
-
-
-@dataclass(frozen=True)
 class RobotModel:
     """Whole-body and reduced models, the reference posture and index maps between them."""
 
@@ -78,8 +71,8 @@ class RobotModel:
     reduced: pin.Model
     q_ref_full: np.ndarray  # reference posture, soles on z = 0
     q_ref_reduced: np.ndarray
-    left: Leg  # in the reduced model
-    right: Leg
+    left_frame_reduced: int  # sole frames in the reduced (IK) model
+    right_frame_reduced: int
     left_frame_full: int  # sole frames in the full model
     right_frame_full: int
     joint_names: tuple[str, ...]  # actuated joints (full model, URDF names, v order)
@@ -168,8 +161,8 @@ def load_robot(
         reduced=reduced,
         q_ref_full=q_ref,
         q_ref_reduced=q_ref[to_q].copy(),
-        left=Leg(reduced.getFrameId(left_foot_frame)),
-        right=Leg(reduced.getFrameId(right_foot_frame)),
+        left_frame_reduced=reduced.getFrameId(left_foot_frame),
+        right_frame_reduced=reduced.getFrameId(right_foot_frame),
         left_frame_full=lf,
         right_frame_full=rf,
         joint_names=tuple(full.names[j] for j in range(2, full.njoints)),

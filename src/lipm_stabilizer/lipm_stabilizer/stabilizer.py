@@ -105,7 +105,6 @@ class _Plan(NamedTuple):
     feet: tuple[np.ndarray, np.ndarray]  # sole positions, left and right
     zmp: np.ndarray
     com: np.ndarray
-    steps: dict[Side, np.ndarray]  # landing offsets of each foot, world x, y
 
 
 def load(params: StabilizerParams) -> RobotModel:
@@ -262,22 +261,20 @@ class Stabilizer:
         them, the reference ZMP and the CoM by the shares the feet carry."""
         stepping = self._stepping
         support = target.support
-        support_quaternion = target.right_foot[1] if support is Support.RIGHT else (
+        support_quaternion = target.right_foot[1] if support == Support.RIGHT else (
             target.left_foot[1])
         steps = stepping.update(support, sensed.tilt, sensed.tilt_rate, height,
                                 _heading(support_quaternion), sensed.loaded, dt)
-        feet = (target.left_foot[0], target.right_foot[0])
+        left, right = target.left_foot[0], target.right_foot[0]
         if not stepping.active():
-            return _Plan(feet, target.zmp, target.com, steps)
-        shares = load_shares(support, target.zmp, feet[0], feet[1])
-        zmp_shift, com_shift = stepping.shifts(shares, target.com, feet[0], feet[1])
-        moved = tuple(pos + np.array((o[0], o[1], 0.0))
-                      for pos, o in zip(feet, (steps[Side.LEFT], steps[Side.RIGHT]), strict=True))
+            return _Plan((left, right), target.zmp, target.com)
+        shares = load_shares(support, target.zmp, left, right)
+        zmp_shift, com_shift = stepping.shifts(shares, target.com, left, right)
+        dl, dr = steps[Side.LEFT], steps[Side.RIGHT]
         return _Plan(
-            (moved[0], moved[1]),
+            (left + np.array((dl[0], dl[1], 0.0)), right + np.array((dr[0], dr[1], 0.0))),
             target.zmp + np.array((zmp_shift[0], zmp_shift[1], 0.0)),
             target.com + np.array((com_shift[0], com_shift[1], 0.0)),
-            steps,
         )
 
     def _ramp_contacts(self, support: Support, dt: float) -> list[float]:
@@ -343,7 +340,7 @@ class Stabilizer:
         self._q_prev, self._v_prev, self._ff_prev = q, v, ff
         self._stamp_prev = target.stamp
         self.unreachable_ticks += res.unreachable
-        diagnostics = self._diagnostics(res, ff, theta, offset, plan)
+        diagnostics = self._diagnostics(res, ff, theta, offset)
         diagnostics["ik_time"] = ik_time
         diagnostics["compute_time"] = time.perf_counter() - start
         return Output(
@@ -359,7 +356,6 @@ class Stabilizer:
 
     def _diagnostics(
         self, res: IKResult, ff: FeedForwardResult, theta: np.ndarray, offset: np.ndarray,
-        plan: _Plan,
     ) -> dict[str, Any]:
         return {
             "foot_position_error": res.foot_position_error,
@@ -375,8 +371,8 @@ class Stabilizer:
             "rejected_wrench": self.rejected_wrench,
             "inclination_correction": theta.copy(),
             "com_offset": offset.copy(),
-            "step_offset_left": plan.steps[Side.LEFT].copy(),
-            "step_offset_right": plan.steps[Side.RIGHT].copy(),
+            "step_offset_left": self._stepping.offset[Side.LEFT].copy(),
+            "step_offset_right": self._stepping.offset[Side.RIGHT].copy(),
             "capture_point_error": self._stepping.error.copy(),
             "worst_effort_ratio": ff.worst_effort_ratio,
             "effort_clipped": ff.effort_clipped,

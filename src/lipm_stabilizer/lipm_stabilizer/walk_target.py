@@ -1,10 +1,11 @@
 """One walk-target sample as the stabilizer takes it: lipm_msgs/WalkTarget without ROS types.
 
 ``FIELDS`` is the message's layout, written once: its fields in order with their ROS types (a
-unit test compares it with the generated message). From it come ``Target``'s fields and their
-places in the flat list of numbers that ``Target.of_values`` validates, and the raw-CDR
-reader's layout (``wire``). ``Target.of_values`` is the one way a target is made: from raw
-bytes, from a message, or from a walk-generator sample.
+unit test compares it with the generated message). From it come the places of ``Target``'s
+fields (written out in the class, checked against ``FIELDS`` by a test) in the flat list of
+numbers that ``Target.of_values`` validates, and the raw-CDR reader's layout (``wire``).
+``Target.of_values`` is the one way a target is made: from raw bytes, from a message, or from a
+walk-generator sample.
 """
 
 from __future__ import annotations
@@ -17,6 +18,8 @@ from typing import Any
 import numpy as np
 
 from lipm_common.sides import Support
+
+from .vec3 import finite
 
 FIELDS: tuple[tuple[str, str], ...] = (
     ("header", "std_msgs/Header"),
@@ -66,6 +69,9 @@ _QUATERNIONS = tuple(
     if _KINDS[name] in ("geometry_msgs/Quaternion", "geometry_msgs/Pose")
 )
 _COM_Z, _ZMP_Z = SPANS["com"].start + 2, SPANS["zmp"].start + 2
+_POSES = tuple((name, slice(s.start, s.start + 3), slice(s.start + 3, s.stop))
+               for name, s in SPANS.items() if _KINDS[name] == "geometry_msgs/Pose")
+_VECTORS = tuple((name, s) for name, s in SPANS.items() if _KINDS[name] != "geometry_msgs/Pose")
 
 
 def unit_quaternion(values: Sequence[float], name: str) -> list[float]:
@@ -122,22 +128,19 @@ class Target:
             phase = Support(support)
         except ValueError:
             raise ValueError(f"support must be 0, 1 or 2 (got {support!r})") from None
-        x = list(map(float, values))  # Python floats: the same arithmetic from any source
+        x = list(values)
         if len(x) != SIZE:
             raise ValueError(f"a target has {SIZE} numbers (got {len(x)})")
-        if not all(map(math.isfinite, x)):
-            bad = next(n for n, s in SPANS.items() if not all(map(math.isfinite, x[s])))
+        if not finite(x):
+            bad = next(n for n, s in SPANS.items() if not finite(x[s]))
             raise ValueError(f"{bad} must be finite (got {x[SPANS[bad]]!r})")
         for name, span in _QUATERNIONS:
             x[span] = unit_quaternion(x[span], name)
         if x[_COM_Z] - x[_ZMP_Z] < 0.05:
             raise ValueError("com must be at least 5 cm above the zmp")
         a = np.array(x)
-        fields: dict[str, Any] = {
-            name: (a[s.start : s.start + 3], a[s.start + 3 : s.stop])
-            if _KINDS[name] == "geometry_msgs/Pose" else a[s]
-            for name, s in SPANS.items()
-        }
+        fields: dict[str, Any] = {name: a[s] for name, s in _VECTORS}
+        fields.update((name, (a[p], a[q])) for name, p, q in _POSES)
         return cls(float(stamp), phase, **fields)
 
     @classmethod
