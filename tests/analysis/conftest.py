@@ -1,4 +1,4 @@
-"""A recorded short walk, shared by the demo tests (written once per module that asks)."""
+"""A recorded short walk, shared by the analysis tests (written once per module that asks)."""
 
 from __future__ import annotations
 

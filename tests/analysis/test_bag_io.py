@@ -37,7 +37,7 @@ def test_walk_reads_back(walk_bag: Path):
     assert np.isclose(walk.t[0], -1e-3)
     assert np.allclose(bag.walk_timing.receive - bag.walk_timing.stamp, 1e-3)
     assert walk.step_index.max() == STEPS
-    assert set(np.unique(walk.support)) == {Support.DOUBLE, Side.LEFT, Side.RIGHT}
+    assert set(np.unique(walk.support)) == set(Support)
     assert walk.com[-1, 0] > 0.4  # forward
     assert bag.foot_quaternions is not None and bag.foot_quaternions.shape == (len(walk.t), 2, 4)
 

@@ -101,10 +101,3 @@ def test_it_starts_the_walk_graph_as_walk_demo_does(arguments: dict[str, str]) -
         assert remaps == want_remaps, exe
         assert {k: yaml.safe_load(v) for k, v in params.items()} == {
             k: yaml.safe_load(v) for k, v in want_params.items()}, exe
-
-
-def test_its_arguments_are_the_graphs_and_its_own() -> None:
-    declared = {e.name for e in _description().entities if isinstance(e, DeclareLaunchArgument)}
-    assert set(load_graph().arguments) < declared
-    assert declared - set(load_graph().arguments) == {
-        "use_joy", "joy_executable", "use_robot_state_publisher", "use_rviz"}

@@ -111,11 +111,13 @@ def write_outputs(
     robot: str = "talos",
     urdf: str = "",
     srdf: str = "",
+    params: WalkParams | None = None,
 ) -> list[Path]:
-    """Write the pictures and summary.txt of ``bag_path`` into ``output``; return the paths."""
+    """Write the pictures and summary.txt of ``bag_path`` into ``output``; return the paths.
+    ``params``: the walk generator's of the run (sole size, rate; default: its defaults)."""
     bag = read_bag(bag_path)
     label = label or bag_path.name
-    params = WalkParams.defaults()
+    params = params or WalkParams.defaults()
     output.mkdir(parents=True, exist_ok=True)
     written: list[Path] = []
 
@@ -198,16 +200,16 @@ def main(argv: list[str] | None = None) -> int:
                         help="instead of drawing, check the walk's physical invariants at every "
                         "walk_target sample (exit 1 if one does not hold)")
     parser.add_argument("--params", type=Path, default=None,
-                        help="with --check: the walk generator's parameters file of the run "
-                        "(default: its shipped defaults)")
+                        help="the walk generator's parameters file of the run, for the checks "
+                        "and the soles drawn (default: its shipped defaults)")
     args = parser.parse_args(argv)
     if not args.bag.exists():
         parser.error(f"no such bag: {args.bag}")
+    try:
+        params = _walk_params(args.params)
+    except (OSError, ValueError, AttributeError) as err:
+        parser.error(f"--params {args.params}: {err}")
     if args.check:
-        try:
-            params = _walk_params(args.params)
-        except (OSError, ValueError, AttributeError) as err:
-            parser.error(f"--params {args.params}: {err}")
         found = check(args.bag, params)
         for violation in found:
             print(f"plot_walk: {violation}")
@@ -215,7 +217,7 @@ def main(argv: list[str] | None = None) -> int:
             print(f"{args.bag}: every physical check of the walk holds")
         return 1 if found else 0
     written = write_outputs(args.bag, args.output or args.bag.resolve().parent, args.title,
-                            args.robot, args.urdf, args.srdf)
+                            args.robot, args.urdf, args.srdf, params)
     for path in written:
         print(path)
     return 0

@@ -71,7 +71,7 @@ def rate_stats(timing: Timing, nominal: float) -> RateStats:
 @dataclass(frozen=True)
 class Step:
     number: int  # 1 = the first step taken (Footstep.index + 1)
-    side: int
+    side: Side
     stride: float  # [m] along the previous foothold's heading
     turn: float  # [rad] heading change from the previous foothold, counter-clockwise > 0
     kind: str  # forward / backward / turn left / turn right / in place
@@ -310,7 +310,7 @@ def format_summary(
             f"{kind} (steps {a}-{b})" if a != b else f"{kind} (step {a})"
             for kind, a, b in shape(walk_steps)))
         lines.append("footholds (stride along the previous foothold's heading, turn from it):")
-        lines += [f"    step {s.number:2d} {'left ' if s.side == Side.LEFT else 'right'}  stride "
+        lines += [f"    step {s.number:2d} {s.side.label:5s}  stride "
                   f"{s.stride:+.3f} m  turn {s.turn:+.3f} rad  {s.kind}" for s in walk_steps]
     window = "from the first Joy message on" if bag.joy is not None else "whole recording"
     lines.append(f"rates and jitter ({window}):")

@@ -102,7 +102,7 @@ def _installed(wanted: Any, package: str, *needs: str) -> Condition:
 
 
 def generate_launch_description() -> LaunchDescription:
-    graph = load_graph(CONFIG / "walk_graph.yaml")
+    graph = load_graph()
     arguments = graph.arguments
     declared = [
         DeclareLaunchArgument(a.name, default_value=a.default, description=a.description)

@@ -59,15 +59,19 @@ TARGET_RATE = 200.0  # [Hz] of the stabilizer's output (one per walk_target)
 DOMAIN_IDS = range(1, 102)  # the ROS domains the demo picks one of (from its PID), off 0
 
 
-def walk_graph(scenario: Path, profile: str, sim: bool, real_time_factor: float) -> list[NodeSpec]:
-    """The walk graph's nodes with these options, the virtual gamepad last."""
+def walk_graph(
+    scenario: Path, profile: str, sim: bool, real_time_factor: float
+) -> tuple[list[NodeSpec], NodeSpec]:
+    """The walk graph's nodes with these options: the others, and the virtual gamepad (started
+    once they are up)."""
     nodes = load_graph().resolve({
         "scenario": str(scenario), "profile": profile, "sim": "true" if sim else "false",
         "real_time_factor": f"{real_time_factor:g}",
     })
-    if nodes[-1].executable != "virtual_gamepad":
-        raise DemoError("config/walk_graph.yaml must start virtual_gamepad last")
-    return nodes
+    gamepads = [n for n in nodes if n.executable == "virtual_gamepad"]
+    if len(gamepads) != 1:
+        raise DemoError("config/walk_graph.yaml must start one virtual_gamepad with a scenario")
+    return [n for n in nodes if n is not gamepads[0]], gamepads[0]
 
 
 class DemoError(RuntimeError):
@@ -280,8 +284,7 @@ def record(
                 "joint_states", 1)
             recorder = Recorder(context, writer, topics, output, settle)
             try:
-                nodes = walk_graph(scenario, profile, sim, real_time_factor)
-                gamepad_spec = nodes.pop()  # started once the others are up
+                nodes, gamepad_spec = walk_graph(scenario, profile, sim, real_time_factor)
                 for spec in nodes:
                     processes.start(spec)
                 _wait_for_graph(recorder, processes, {spec.executable for spec in nodes})
