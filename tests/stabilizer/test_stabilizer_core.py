@@ -28,6 +28,8 @@ from lipm_stabilizer.walk_target import Target
 pytestmark = pytest.mark.unit
 
 REPO = Path(__file__).resolve().parents[2]
+IMU = "imu_link"
+UP = np.array([0.0, 0.0, GRAVITY])  # an IMU at rest measures the specific force, 1 g up
 
 
 def make(**values: object) -> Stabilizer:
@@ -363,7 +365,7 @@ def test_imu_tilt_produces_an_opposing_correction() -> None:
     lean = pin.exp3(np.array([0.0, 0.05, 0.0]))  # leaning forward (about +y)
     for k in range(60):
         t = walk.target(k * DT)
-        assert tilted.set_imu(t.stamp, _imu_quat(tilted, lean), np.zeros(3))
+        assert tilted.set_imu(t.stamp, IMU, _imu_quat(tilted, lean), np.zeros(3), UP)
         ref, out = plain.update(t), tilted.update(t)
     m, data = r.full, r.full.createData()
     rel = []
@@ -396,7 +398,7 @@ def test_no_sensors_is_pure_ik_and_stale_sensors_fade_out() -> None:
     for k in range(2000):
         t = stand.target(k * DT)
         if k < 100:
-            stab.set_imu(t.stamp, _imu_quat(stab, lean), np.zeros(3))
+            stab.set_imu(t.stamp, IMU, _imu_quat(stab, lean), np.zeros(3), UP)
             f = np.array([0.0, 0.0, 400.0])
             stab.set_wrench(Side.LEFT, t.stamp, "left_sole_link", f, np.array([0.0, -20.0, 0.0]))
             stab.set_wrench(Side.RIGHT, t.stamp, "right_sole_link", f, np.array([0.0, -20.0, 0.0]))
@@ -416,9 +418,9 @@ def test_no_sensors_is_pure_ik_and_stale_sensors_fade_out() -> None:
         (lambda s: s.set_wrench(Side.LEFT, 0.0, "no_such_frame", [0, 0, 500], [0, 0, 0]), False),
         (lambda s: s.set_wrench("middle", 0.0, "left_sole_link", [0, 0, 500], [0, 0, 0]), False),
         (lambda s: s.set_wrench(Side.LEFT, 0.0, "leg_left_6_link", [0, 0, 500], [0, 0, 0]), True),
-        (lambda s: s.set_imu(0.0, [0, 0, 0, 2.0], [0, 0, 0]), False),
-        (lambda s: s.set_imu(0.0, [0, 0, 0, 1.0], [np.inf, 0, 0]), False),
-        (lambda s: s.set_imu(0.0, [0, 0, 0, 1.0], [0, 0]), False),
+        (lambda s: s.set_imu(0.0, IMU, [0, 0, 0, 2.0], [0, 0, 0], UP), False),
+        (lambda s: s.set_imu(0.0, IMU, [0, 0, 0, 1.0], [np.inf, 0, 0], UP), False),
+        (lambda s: s.set_imu(0.0, IMU, [0, 0, 0, 1.0], [0, 0], UP), False),
     ],
 )
 def test_bad_sensor_data_is_rejected_and_counted(call, expected: bool) -> None:
@@ -529,7 +531,7 @@ def test_stabilizer_moves_the_swing_sole_out_and_the_walk_with_it() -> None:
             tilt = pin.exp3(np.array([-0.05 * sign, 0.0, 0.0]))
         else:
             tilt = lean
-        stab.set_imu(t.stamp, _imu_quat(stab, tilt), np.zeros(3))
+        stab.set_imu(t.stamp, IMU, _imu_quat(stab, tilt), np.zeros(3), UP)
         out, ref = stab.update(t), plain.update(t)
         assert not ref.diagnostics["step_offset_left"].any()
         if t.support == Support.RIGHT and t.left_foot[0][2] > 0.02:  # the left foot in the air

@@ -125,7 +125,10 @@ class ClosedLoop:
     def _sense(self) -> None:
         sim, stab, stamp = self.sim, self.stab, self.sim.time
         imu = sim.imu()
-        stab.set_imu(stamp, imu.orientation, imu.angular_velocity)
+        stab.set_imu(
+            stamp, stab.params.imu_frame, imu.orientation, imu.angular_velocity,
+            imu.linear_acceleration,
+        )
         for side in SIDES:
             w = sim.foot_wrench(side)
             stab.set_wrench(side, stamp, self._frames[side], w.force, w.torque)

@@ -10,6 +10,16 @@ stabilizer:
     imu_frame: "imu_link"  # model frame whose orientation the IMU reports
     rate: 200.0  # tick rate of the walk targets [Hz] (nominal dt = 1/rate)
     sensor_timeout: 0.05  # IMU / wrench data older than this (vs the target stamp) is ignored [s]
+    max_sensor_lead: 0.05  # IMU / wrench data stamped later than this after the newest target is rejected [s]
+    max_foot_force: 5000.0  # a foot wrench whose force is larger is rejected as implausible [N]
+    max_foot_torque: 1000.0  # a foot wrench whose torque is larger is rejected as implausible [N m]
+    max_angular_velocity: 20.0  # an IMU sample whose angular velocity is larger is rejected as implausible [rad/s]
+    max_linear_acceleration: 150.0  # an IMU sample whose linear acceleration is larger is rejected as implausible [m/s^2]
+    quaternion_tolerance: 0.1  # an IMU orientation whose norm is off 1 by more is rejected (a closer one is normalised)
+    max_target_gap: 0.1  # walk targets at most this far apart are joined over their stamps' interval; after a longer gap, a stamp going back or a failed tick the output resumes from the last posture by a blend [s]
+    resume_speed: 0.1  # peak speed of a sole or the CoM in the blend that resumes from the last posture [m/s]
+    resume_angular_speed: 0.5  # peak angular speed of a sole or the body in the resuming blend [rad/s]
+    resume_min_duration: 0.2  # shortest resuming blend [s]
     inclination_gain: 0.3  # body inclination control: sole rotation per rad of base tilt (0 = off)
     inclination_rate_gain: 0.05  # body inclination control: sole rotation per rad/s of base tilt rate [s]
     inclination_time_constant: 0.05  # first-order lag of the sole correction; it leaks to zero with it [s]

@@ -112,6 +112,15 @@ class WholeBodyIK {
                           *std::max_element(norms, norms + 6) > unreachable_);
   }
 
+  // carry on from q at rest: the next solve starts there with no motion of its own
+  void hold(const VectorXd &q) {
+    if (q.size() != b_.m.nq || !q.allFinite())
+      throw std::invalid_argument("WholeBodyIK.hold: a finite configuration of the model");
+    q_ = q;
+    moved_.setZero();
+    has_q_ = true;
+  }
+
  private:
   // kinematics and task errors at q: log6(M^-1 M*) of each sole (LOCAL), CoM (world),
   // log3(R' R*) of the base (LOCAL)
@@ -200,7 +209,9 @@ void expose_whole_body_ik() {
       .def("solve", &WholeBodyIK::solve,
            bp::args("self", "left", "right", "com", "base_rotation", "dt"),
            "(q, foot_position_error, foot_orientation_error, com_error, "
-           "base_orientation_error, iterations, limit_hits, velocity_limited, unreachable)");
+           "base_orientation_error, iterations, limit_hits, velocity_limited, unreachable)")
+      .def("hold", &WholeBodyIK::hold, bp::args("self", "q"),
+           "carry on from q at rest: the next solve starts there, without motion of its own");
 }
 
 }  // namespace lipm

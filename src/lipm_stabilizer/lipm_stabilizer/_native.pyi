@@ -18,6 +18,8 @@ class WholeBodyIK:
     ) -> tuple[np.ndarray, float, float, float, float, int, int, bool, bool]:
         """(q, foot_position_error, foot_orientation_error, com_error, base_orientation_error,
         iterations, limit_hits, velocity_limited, unreachable)"""
+    def hold(self, q: np.ndarray) -> None:
+        """Carry on from q at rest: the next solve starts there, without motion of its own."""
 
 class FeedForward:
     """Inverse dynamics with contact wrenches on a pinocchio Model and its Data."""

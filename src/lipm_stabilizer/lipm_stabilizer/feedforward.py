@@ -99,6 +99,10 @@ class FeedForward:
         """World placement of a whole-body frame at the configuration of the last ``compute``."""
         return pin.updateFramePlacement(self._m, self._d, frame_id)
 
+    def place(self, q: np.ndarray) -> None:
+        """Put ``placement``'s kinematics at q (after a failed tick left them elsewhere)."""
+        self._kernel.kinematics(q)
+
     def compute(
         self,
         q: np.ndarray,

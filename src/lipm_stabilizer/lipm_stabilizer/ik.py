@@ -81,3 +81,7 @@ class WholeBodyIK:
     ) -> IKResult:
         """One tick: targets for both soles, the CoM and the base orientation."""
         return IKResult(*self._kernel.solve(left, right, com, base_rotation, dt))
+
+    def hold(self, q: np.ndarray) -> None:
+        """Carry on from the reduced configuration q at rest (after a gap or a failed tick)."""
+        self._kernel.hold(q)

@@ -63,6 +63,87 @@ SPECS: tuple[ParamSpec, ...] = (
         low_open=True,
     ),
     ParamSpec(
+        "max_sensor_lead",
+        0.05,
+        "IMU / wrench data stamped later than this after the newest target is rejected [s]",
+        low=0.0,
+        high=10.0,
+        low_open=True,
+    ),
+    ParamSpec(
+        "max_foot_force",
+        5000.0,
+        "a foot wrench whose force is larger is rejected as implausible [N]",
+        low=0.0,
+        high=1e6,
+        low_open=True,
+    ),
+    ParamSpec(
+        "max_foot_torque",
+        1000.0,
+        "a foot wrench whose torque is larger is rejected as implausible [N m]",
+        low=0.0,
+        high=1e6,
+        low_open=True,
+    ),
+    ParamSpec(
+        "max_angular_velocity",
+        20.0,
+        "an IMU sample whose angular velocity is larger is rejected as implausible [rad/s]",
+        low=0.0,
+        high=1e3,
+        low_open=True,
+    ),
+    ParamSpec(
+        "max_linear_acceleration",
+        150.0,
+        "an IMU sample whose linear acceleration is larger is rejected as implausible [m/s^2]",
+        low=0.0,
+        high=1e4,
+        low_open=True,
+    ),
+    ParamSpec(
+        "quaternion_tolerance",
+        0.1,
+        "an IMU orientation whose norm is off 1 by more is rejected (a closer one is normalised)",
+        low=0.0,
+        high=0.5,
+        low_open=True,
+    ),
+    ParamSpec(
+        "max_target_gap",
+        0.1,
+        "walk targets at most this far apart are joined over their stamps' interval; after a "
+        "longer gap, a stamp going back or a failed tick the output resumes from the last "
+        "posture by a blend [s]",
+        low=0.0,
+        high=1.0,
+        low_open=True,
+    ),
+    ParamSpec(
+        "resume_speed",
+        0.1,
+        "peak speed of a sole or the CoM in the blend that resumes from the last posture [m/s]",
+        low=0.0,
+        high=2.0,
+        low_open=True,
+    ),
+    ParamSpec(
+        "resume_angular_speed",
+        0.5,
+        "peak angular speed of a sole or the body in the resuming blend [rad/s]",
+        low=0.0,
+        high=10.0,
+        low_open=True,
+    ),
+    ParamSpec(
+        "resume_min_duration",
+        0.2,
+        "shortest resuming blend [s]",
+        low=0.0,
+        high=10.0,
+    ),
+    ParamSpec(
         "inclination_gain",
         0.3,
         "body inclination control: sole rotation per rad of base tilt (0 = off)",
@@ -238,6 +319,16 @@ class StabilizerParams:
     imu_frame: str
     rate: float
     sensor_timeout: float
+    max_sensor_lead: float
+    max_foot_force: float
+    max_foot_torque: float
+    max_angular_velocity: float
+    max_linear_acceleration: float
+    quaternion_tolerance: float
+    max_target_gap: float
+    resume_speed: float
+    resume_angular_speed: float
+    resume_min_duration: float
     inclination_gain: float
     inclination_rate_gain: float
     inclination_time_constant: float
@@ -275,6 +366,11 @@ class StabilizerParams:
         if p.sensor_timeout < p.dt:
             raise ValueError(
                 f"sensor_timeout ({p.sensor_timeout} s) must be at least one tick "
+                f"(1/rate = {p.dt:.4g} s)"
+            )
+        if p.max_target_gap < p.dt:
+            raise ValueError(
+                f"max_target_gap ({p.max_target_gap} s) must be at least one tick "
                 f"(1/rate = {p.dt:.4g} s)"
             )
         if p.ik_tolerance >= p.ik_unreachable_threshold:

@@ -9,14 +9,22 @@ targets, tilted by the inclination correction where they are in contact (``_ramp
 
 Sensor data (``set_imu``, ``set_wrench``) is optional: without it, or when it is older than
 ``sensor_timeout`` at the target's stamp, the feedback states relax to zero and the output is
-the pure feed-forward IK (exactly so when no sensor data ever arrived).
+the pure feed-forward IK (exactly so when no sensor data ever arrived). A sample must pass the
+plausibility checks of ``sensor_checks`` to be used at all.
+
+Continuity: targets at most ``max_target_gap`` apart are joined over their stamps' interval
+(the per-tick motion bound, the finite differences). After a longer gap, a stamp going back or
+a failed tick, the output carries on from the last posture at rest by the blend of ``resume``.
+A tick that raises or whose output is not finite changes nothing the next tick uses: the output
+is the last good posture at rest, the feedback states and the sensor samples are dropped, the
+IK carries on from that posture, and the next tick resumes from it (``Output.fault`` says why).
 """
 
 from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any, NamedTuple
 
 import numpy as np
@@ -28,27 +36,18 @@ from .feedback import InclinationControl, WorldWrench, ZmpFeedback, tilt_of, zmp
 from .feedforward import FeedForward, FeedForwardResult, load_shares
 from .ik import IKResult, IKSettings, WholeBodyIK
 from .params import StabilizerParams
+from .resume import Blend, Tasks
 from .robot_model import RobotModel, load_robot, resolve_robot_files
+from .sensor_checks import ImplausibleError, Rejections, SensorLimits, unit_quaternion, vector
+from .sensor_checks import stamp as checked_stamp
 from .stepping import StepAdjustment
-from .vec3 import cross, finite
-from .walk_target import Target, unit_quaternion
-
-
-def _vector(value: Any, size: int, name: str) -> np.ndarray:
-    arr = np.asarray(value, dtype=float).reshape(-1)
-    if arr.size != size or not finite(arr.tolist()):
-        raise ValueError(f"{name} must be {size} finite numbers (got {value!r})")
-    return arr
+from .vec3 import cross
+from .walk_target import Target
 
 
 def _rotation(quat_xyzw: np.ndarray) -> np.ndarray:
     """Rotation matrix of a unit quaternion x, y, z, w."""
     return pin.Quaternion(quat_xyzw).matrix()
-
-
-def _unit_rotation(value: Any, name: str) -> np.ndarray:
-    """The rotation of a quaternion x, y, z, w of norm 1 (within 0.1; normalised)."""
-    return _rotation(np.array(unit_quaternion(_vector(value, 4, name).tolist(), name)))
 
 
 _CONTACT = {s: tuple(float(s.carries(side)) for side in SIDES) for s in Support}
@@ -71,6 +70,11 @@ class Output:
     base_orientation: np.ndarray  # x, y, z, w
     measured_zmp: np.ndarray | None
     diagnostics: dict[str, Any]
+    fault: str = ""  # why this tick held the last good posture ("" when it did not)
+
+
+class StabilizerFaultError(RuntimeError):
+    """The first tick failed: there is no posture to hold yet."""
 
 
 @dataclass(frozen=True)
@@ -136,6 +140,42 @@ class Stabilizer:
             ),
         )
         self._ff = FeedForward(r)
+        self._reset_feedback()
+        self._limits = SensorLimits(
+            p.max_foot_force,
+            p.max_foot_torque,
+            p.max_angular_velocity,
+            p.max_linear_acceleration,
+            p.quaternion_tolerance,
+            p.max_sensor_lead,
+        )
+        self._blend = Blend(p.resume_speed, p.resume_angular_speed, p.resume_min_duration)
+        self._posture_data = r.reduced.createData()
+        data = r.full.createData()
+        pin.framesForwardKinematics(r.full, data, r.q_ref_full)
+        imu_id = r.frame_id(p.imu_frame)
+        # imu -> base rotation at the reference posture (the IK keeps the torso there)
+        self._imu_to_base = data.oMf[imu_id].rotation.T @ data.oMi[1].rotation
+        self._sole_frame = {Side.LEFT: r.left_frame_full, Side.RIGHT: r.right_frame_full}
+        self._foot_joint = {s: r.full.frames[f].parentJoint for s, f in self._sole_frame.items()}
+        self._imu: _Imu | None = None
+        self._wrench: dict[Side, _Wrench] = {}
+        self._contact = [1.0, 1.0]  # ramped contact weight of each foot for inclination control
+        self._q_prev: np.ndarray | None = None  # reduced
+        self._v_prev: np.ndarray | None = None  # None: not known yet (first output)
+        self._ff_prev: FeedForwardResult | None = None
+        self._stamp_prev: float | None = None
+        self._last: Output | None = None  # the last good output
+        self._faulted = False  # the last tick failed: the next one resumes
+        self.rejections = Rejections()
+        self.unreachable_ticks = 0
+        self.faults = 0
+        self.last_fault = ""
+        self.resumes = 0
+
+    def _reset_feedback(self) -> None:
+        """The feedback laws at rest (at start, and after a failed tick)."""
+        p, r = self.params, self.robot
         self._inclination = InclinationControl(
             p.inclination_gain,
             p.inclination_rate_gain,
@@ -156,60 +196,67 @@ class Stabilizer:
             p.step_adjust_frequency,
             r.gravity,
         )
-        data = r.full.createData()
-        pin.framesForwardKinematics(r.full, data, r.q_ref_full)
-        imu_id = r.frame_id(p.imu_frame)
-        # imu -> base rotation at the reference posture (the IK keeps the torso there)
-        self._imu_to_base = data.oMf[imu_id].rotation.T @ data.oMi[1].rotation
-        self._sole_frame = {Side.LEFT: r.left_frame_full, Side.RIGHT: r.right_frame_full}
-        self._foot_joint = {s: r.full.frames[f].parentJoint for s, f in self._sole_frame.items()}
-        self._imu: _Imu | None = None
-        self._wrench: dict[Side, _Wrench] = {}
-        self._contact = [1.0, 1.0]  # ramped contact weight of each foot for inclination control
-        self._q_prev: np.ndarray | None = None  # reduced
-        self._v_prev: np.ndarray | None = None
-        self._ff_prev: FeedForwardResult | None = None
-        self._stamp_prev: float | None = None
-        self.rejected_imu = 0
-        self.rejected_wrench = 0
-        self.unreachable_ticks = 0
 
     # ---- sensor input -------------------------------------------------------------------------
-    def set_imu(self, stamp: float, orientation_xyzw: Any, angular_velocity: Any) -> bool:
-        """IMU sample (orientation of ``imu_frame`` in the world, angular velocity in that
-        frame). False (and counted) if it is not finite or not a unit quaternion."""
+    def set_imu(
+        self,
+        stamp: float,
+        frame: str,
+        orientation_xyzw: Any,
+        angular_velocity: Any,
+        linear_acceleration: Any,
+    ) -> bool:
+        """IMU sample in ``frame``, which must be ``imu_frame``: its orientation in the world,
+        angular velocity and linear acceleration in its axes. False (and counted with the
+        reason, ``rejections``) if implausible (``sensor_checks``)."""
+        limits = self._limits
         try:
-            if not math.isfinite(stamp):
-                raise ValueError("stamp")
-            rot = _unit_rotation(orientation_xyzw, "orientation")
-            omega = rot @ _vector(angular_velocity, 3, "angular_velocity")
-        except (ValueError, TypeError):
-            self.rejected_imu += 1
+            at = checked_stamp(stamp, self._stamp_prev, limits.lead)
+            expected = self.params.imu_frame
+            if frame != expected:
+                raise ImplausibleError("frame", f"{frame!r} is not imu_frame {expected!r}")
+            rot = _rotation(unit_quaternion(orientation_xyzw, limits.quaternion_tolerance))
+            omega = rot @ vector(angular_velocity, 3, limits.angular_velocity, "angular_velocity")
+            vector(linear_acceleration, 3, limits.linear_acceleration, "linear_acceleration")
+        except ImplausibleError as err:
+            self.rejections.count("imu", err)
             return False
-        self._imu = _Imu(float(stamp), rot @ self._imu_to_base, omega)
+        self._imu = _Imu(at, rot @ self._imu_to_base, omega)
         return True
 
     def set_wrench(self, side: Side, stamp: float, frame: str, force: Any, torque: Any) -> bool:
         """Foot force/torque sample of ``side`` in model frame ``frame`` (a frame fixed to that
-        foot), the ground's wrench on the robot about the frame origin. False (and counted) if
-        not finite, of an unknown side, or in a frame not attached to that foot."""
+        foot), the ground's wrench on the robot about the frame origin. False (and counted with
+        the reason, ``rejections``) if implausible (``sensor_checks``), of an unknown side, or
+        in a frame not attached to that foot."""
+        limits = self._limits
         try:
-            if side not in SIDES or not math.isfinite(stamp):
-                raise ValueError("side/stamp")
-            fid = self.robot.frame_id(frame)
+            at = checked_stamp(stamp, self._stamp_prev, limits.lead)
+            if side not in SIDES:
+                raise ImplausibleError("frame", f"no foot {side!r}")
+            try:
+                fid = self.robot.frame_id(frame)
+            except ValueError as err:
+                raise ImplausibleError("frame", str(err)) from None
             if self.robot.full.frames[fid].parentJoint != self._foot_joint[side]:
-                raise ValueError(f"frame {frame!r} is not attached to the {side.label} foot")
+                raise ImplausibleError(
+                    "frame", f"{frame!r} is not attached to the {side.label} foot"
+                )
             sample = _Wrench(
-                side, float(stamp), fid, _vector(force, 3, "force"), _vector(torque, 3, "torque")
+                side,
+                at,
+                fid,
+                vector(force, 3, limits.force, "force"),
+                vector(torque, 3, limits.torque, "torque"),
             )
-        except (ValueError, TypeError):
-            self.rejected_wrench += 1
+        except ImplausibleError as err:
+            self.rejections.count("wrench", err)
             return False
         self._wrench[side] = sample
         return True
 
     def _fresh(self, stamp: float, sample_stamp: float) -> bool:
-        return stamp - sample_stamp <= self.params.sensor_timeout
+        return -self._limits.lead <= stamp - sample_stamp <= self.params.sensor_timeout
 
     def _zmps(
         self, stamp: float
@@ -241,11 +288,6 @@ class Stabilizer:
         return zmp_from_wrenches(world, limit), zmp_from_wrenches(planned, limit), loaded
 
     # ---- the stages of a tick -----------------------------------------------------------------
-    def _dt(self, stamp: float) -> float:
-        prev = self._stamp_prev
-        step = stamp - prev if prev is not None else 0.0
-        return step if 0.0 < step <= 10.0 * self.params.dt else self.params.dt
-
     def _sense(self, target: Target, base_rotation: np.ndarray) -> _Sensed:
         """The fresh IMU's tilt against the planned base orientation, the fresh wrenches' ZMP."""
         imu = self._imu
@@ -304,18 +346,49 @@ class Stabilizer:
         return feet
 
     def _rates(self, q: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
-        """Joint velocity and acceleration: backward differences of the published postures."""
+        """Joint velocity and acceleration: backward differences of the published postures
+        (the acceleration zero while the previous velocity is not known)."""
         nv = self.robot.reduced.nv
-        if self._q_prev is None or self._v_prev is None:
+        if self._q_prev is None:
             return np.zeros(nv), np.zeros(nv)
         v = pin.difference(self.robot.reduced, self._q_prev, q) / dt
-        return v, (v - self._v_prev) / dt
+        return v, np.zeros(nv) if self._v_prev is None else (v - self._v_prev) / dt
+
+    def _posture(self, q: np.ndarray) -> Tasks:
+        """The IK targets that the reduced configuration q meets exactly."""
+        r, data = self.robot, self._posture_data
+        pin.framesForwardKinematics(r.reduced, data, q)
+        com = pin.centerOfMass(r.reduced, data, q)
+        return Tasks(
+            data.oMf[r.left_frame_reduced].copy(),
+            data.oMf[r.right_frame_reduced].copy(),
+            com.copy(),
+            data.oMi[1].rotation.copy(),
+        )
+
+    def stance(self) -> tuple[pin.SE3, pin.SE3] | None:
+        """The soles (left, right) of the last good output; None before the first."""
+        if self._q_prev is None:
+            return None
+        posture = self._posture(self._q_prev)
+        return posture.left, posture.right
 
     def update(self, target: Target) -> Output:
-        """One tick: the joint command for ``target``."""
+        """One tick: the joint command for ``target`` (a failed tick: see the module
+        docstring; ``StabilizerFaultError`` if the very first one fails)."""
         start = time.perf_counter()
+        prev = self._stamp_prev
+        gap = math.inf if prev is None else target.stamp - prev
+        joined = 0.0 <= gap <= self.params.max_target_gap and not self._faulted
+        dt = gap if joined and gap > 0.0 else self.params.dt  # a repeated stamp: one tick
+        try:
+            out = self._tick(target, dt, not joined, start)
+        except Exception as err:  # whatever failed, the robot must not follow it
+            return self._hold(target, f"{type(err).__name__}: {err}")
+        return out
+
+    def _tick(self, target: Target, dt: float, resume: bool, start: float) -> Output:
         r = self.robot
-        dt = self._dt(target.stamp)
         base_rot = _rotation(target.base_orientation)
         sensed = self._sense(target, base_rot)
         height = target.com[2] - target.zmp[2]
@@ -329,21 +402,23 @@ class Stabilizer:
             com = com + np.array([offset[0], offset[1], 0.0])
             acc = self._zmp.acceleration
             com_acc = com_acc + np.array([acc[0], acc[1], 0.0])
+        tasks = Tasks(left, right, com, base_rot)
+        if resume and self._q_prev is not None:  # the robot stood at its last posture since
+            self._ik.hold(self._q_prev)
+            self._v_prev = np.zeros(r.reduced.nv)
+            self._blend.start(target.stamp, self._posture(self._q_prev), tasks)
+            self.resumes += 1
+        if self._blend.active:
+            tasks = self._blend.apply(target.stamp, tasks)
         ik_start = time.perf_counter()
-        res = self._ik.solve(left, right, com, base_rot, dt)
+        res = self._ik.solve(*tasks, dt)
         ik_time = time.perf_counter() - ik_start
 
         q = res.q
         v, a = self._rates(q, dt)
         q_full, v_full = r.full_q(q), r.full_v(v)
         ff = self._ff.compute(q_full, v_full, r.full_v(a), target.support, plan.zmp, com_acc)
-        self._q_prev, self._v_prev, self._ff_prev = q, v, ff
-        self._stamp_prev = target.stamp
-        self.unreachable_ticks += res.unreachable
-        diagnostics = self._diagnostics(res, ff, theta, offset)
-        diagnostics["ik_time"] = ik_time
-        diagnostics["compute_time"] = time.perf_counter() - start
-        return Output(
+        out = Output(
             joint_names=list(r.joint_names),
             q=q_full[7:].copy(),
             v=v_full[6:],
@@ -351,8 +426,42 @@ class Stabilizer:
             base_position=q_full[0:3].copy(),
             base_orientation=q_full[3:7].copy(),
             measured_zmp=sensed.zmp,
-            diagnostics=diagnostics,
+            diagnostics={},
         )
+        if not (np.isfinite(q_full).all() and np.isfinite(v).all() and np.isfinite(a).all()
+                and np.isfinite(ff.tau).all()):
+            raise FloatingPointError("the output is not finite")
+        # the first output's velocity is not a difference: the next acceleration is not known
+        self._v_prev = v if self._q_prev is not None else None
+        self._q_prev, self._ff_prev = q, ff
+        self._stamp_prev = target.stamp
+        self._faulted = False
+        self._last = out
+        self.unreachable_ticks += res.unreachable
+        out.diagnostics.update(self._diagnostics(res, ff, theta, offset))
+        out.diagnostics["ik_time"] = ik_time
+        out.diagnostics["compute_time"] = time.perf_counter() - start
+        return out
+
+    def _hold(self, target: Target, reason: str) -> Output:
+        """The last good posture at rest for a failed tick; what the failure may have poisoned
+        (feedback states, sensor samples, the IK's warm start, the feed-forward's kinematics)
+        is reset to it."""
+        self.faults += 1
+        self.last_fault = reason
+        self._faulted = True
+        self._reset_feedback()
+        self._imu = None
+        self._wrench.clear()
+        last, q = self._last, self._q_prev
+        if last is None or q is None:
+            raise StabilizerFaultError(f"the first tick failed: {reason}")
+        self._ik.hold(q)
+        self._ff.place(self.robot.full_q(q))
+        self._stamp_prev = target.stamp
+        diagnostics = {**last.diagnostics, "fault": reason, "faults": self.faults}
+        return replace(last, v=np.zeros_like(last.v), measured_zmp=None,
+                       diagnostics=diagnostics, fault=reason)
 
     def _diagnostics(
         self, res: IKResult, ff: FeedForwardResult, theta: np.ndarray, offset: np.ndarray,
@@ -367,8 +476,11 @@ class Stabilizer:
             "velocity_limited": res.velocity_limited,
             "unreachable": res.unreachable,
             "unreachable_ticks": self.unreachable_ticks,
-            "rejected_imu": self.rejected_imu,
-            "rejected_wrench": self.rejected_wrench,
+            **self.rejections.diagnostics(),
+            "fault": "",
+            "faults": self.faults,
+            "resumes": self.resumes,
+            "resuming": self._blend.active,
             "inclination_correction": theta.copy(),
             "com_offset": offset.copy(),
             "step_offset_left": self._stepping.offset[Side.LEFT].copy(),

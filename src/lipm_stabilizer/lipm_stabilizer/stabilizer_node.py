@@ -2,7 +2,12 @@
 
 Only converts: the feedback laws, the inverse kinematics and the feed-forward torques are
 `lipm_stabilizer.stabilizer`. Sensor messages (imu, left/right_foot_wrench) are optional; the
-core rejects non-finite or mis-framed ones and fades its feedback out when they stop.
+core rejects implausible or mis-framed ones and fades its feedback out when they stop. A tick
+the core could not compute publishes the last good posture at rest and reports ERROR.
+
+`stance` (geometry_msgs/PoseArray: the two soles of the last output, left then right) is
+published at ``STANCE_RATE`` with transient-local durability, so that a walk generator that
+(re)starts later gets the newest one at once and starts its pattern where the robot stands.
 
 The 200 Hz path takes each WalkTarget and publishes its JointState as raw CDR bytes
 (``lipm_stabilizer.wire``): rclpy's own conversions of these two messages cost the node more
@@ -19,27 +24,29 @@ from array import array
 from functools import partial
 
 import numpy as np
+import pinocchio as pin
 from diagnostic_msgs.msg import DiagnosticArray
-from geometry_msgs.msg import Point, PointStamped, PoseStamped, WrenchStamped
+from geometry_msgs.msg import Point, PointStamped, Pose, PoseArray, PoseStamped, WrenchStamped
 from lipm_msgs.msg import WalkTarget
 from rclpy.node import Node
-from rclpy.qos import QoSProfile
+from rclpy.qos import DurabilityPolicy, QoSProfile
 from rclpy.serialization import deserialize_message
 from sensor_msgs.msg import Imu, JointState
 from std_msgs.msg import Header
 
 from lipm_common import cdr
-from lipm_common.diagnostics import OK, WARN, diagnostic_array
+from lipm_common.diagnostics import ERROR, OK, WARN, diagnostic_array
 from lipm_common.node_main import run
 from lipm_common.ros_params import ParameterBinding, ParameterError
 from lipm_common.sides import SIDES, Side
 from lipm_common.tick_stats import TickStats
 from lipm_stabilizer.params import SPECS, StabilizerParams
-from lipm_stabilizer.stabilizer import Stabilizer
+from lipm_stabilizer.stabilizer import Stabilizer, StabilizerFaultError
 from lipm_stabilizer.walk_target import Target
 from lipm_stabilizer.wire import JointStateWriter, walk_target
 
 NODE_NAME = "stabilizer"
+STANCE_RATE = 10.0  # [Hz] a (re)started walk generator waits for one, nothing faster is needed
 
 
 def _xyz(v) -> np.ndarray:
@@ -99,6 +106,11 @@ class StabilizerNode(Node):
         self._pub_base = self.create_publisher(PoseStamped, "base_pose", qos)
         self._pub_zmp = self.create_publisher(PointStamped, "measured_zmp", qos)
         self._pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", qos)
+        self._pub_stance = self.create_publisher(
+            PoseArray,
+            "stance",
+            QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL),
+        )
         # One JointState per target: a queue deep enough to ride out a slow tick (the first one
         # solves from the reference posture) without dropping samples.
         self.create_subscription(
@@ -120,7 +132,10 @@ class StabilizerNode(Node):
         self._zmp = PointStamped()
         self._last_diagnostics: dict = {}
         self._rejected_targets = 0
+        self._faults_reported = 0
+        self._last_stamp: tuple[tuple[int, int], str] | None = None
         self.create_timer(1.0, self._publish_diagnostics)
+        self.create_timer(1.0 / STANCE_RATE, self._publish_stance)
         robot = self._core.robot
         self.get_logger().info(
             f"robot {self._binding.params.robot!r}: {len(robot.joint_names)} actuated joints, "
@@ -136,9 +151,16 @@ class StabilizerNode(Node):
 
     def _on_imu(self, msg: Imu) -> None:
         if not self._core.set_imu(
-            _seconds(msg.header.stamp), _xyzw(msg.orientation), _xyz(msg.angular_velocity)
+            _seconds(msg.header.stamp),
+            msg.header.frame_id,
+            _xyzw(msg.orientation),
+            _xyz(msg.angular_velocity),
+            _xyz(msg.linear_acceleration),
         ):
-            self.get_logger().warn("rejected an imu message", throttle_duration_sec=5.0)
+            self.get_logger().warn(
+                f"rejected an imu message: {self._core.rejections.last}",
+                throttle_duration_sec=5.0,
+            )
 
     def _on_wrench(self, side: Side, msg: WrenchStamped) -> None:
         w = msg.wrench
@@ -146,7 +168,7 @@ class StabilizerNode(Node):
             side, _seconds(msg.header.stamp), msg.header.frame_id, _xyz(w.force), _xyz(w.torque)
         ):
             self.get_logger().warn(
-                f"rejected a {side.label}_foot_wrench message (frame '{msg.header.frame_id}')",
+                f"rejected a {side.label}_foot_wrench message: {self._core.rejections.last}",
                 throttle_duration_sec=5.0,
             )
 
@@ -179,7 +201,16 @@ class StabilizerNode(Node):
             self._rejected_targets += 1
             self.get_logger().warn(f"rejected a walk_target: {err}", throttle_duration_sec=5.0)
             return
-        out = self._core.update(target)
+        try:
+            out = self._core.update(target)
+        except StabilizerFaultError as err:  # no posture to hold yet: nothing to publish
+            self.get_logger().error(str(err), throttle_duration_sec=2.0)
+            return
+        if out.fault:
+            self.get_logger().error(
+                f"tick failed, holding the last good posture: {out.fault}",
+                throttle_duration_sec=2.0,
+            )
         base_listened = self._pub_base.get_subscription_count() > 0  # the rest costs only then
         measured_zmp = out.measured_zmp
         if measured_zmp is not None and self._pub_zmp.get_subscription_count() == 0:
@@ -209,24 +240,43 @@ class StabilizerNode(Node):
             _set_xyz(zmp.point, measured_zmp)
             self._pub_zmp.publish(zmp)
         self._last_diagnostics = out.diagnostics
+        self._last_stamp = (stamp, frame_id)
         self._stats.tick(arrival, time.perf_counter() - began)
 
+    def _publish_stance(self) -> None:
+        soles = self._core.stance()
+        if soles is None or self._last_stamp is None:
+            return
+        stamp, frame_id = self._last_stamp
+        poses = []
+        for sole in soles:
+            pose = Pose()
+            _set_xyz(pose.position, sole.translation)
+            o = pose.orientation
+            o.x, o.y, o.z, o.w = pin.Quaternion(sole.rotation).coeffs().tolist()
+            poses.append(pose)
+        self._pub_stance.publish(PoseArray(header=_header(stamp, frame_id), poses=poses))
+
     def _publish_diagnostics(self) -> None:
+        diagnostics = self._last_diagnostics
         values = {
             **self._stats.summary(),
-            **self._last_diagnostics,
+            **diagnostics,
             "rejected_targets": self._rejected_targets,
         }
-        unreachable = bool(self._last_diagnostics.get("unreachable", False))
-        self._pub_diag.publish(
-            diagnostic_array(
-                self,
-                "whole-body IK",
-                WARN if unreachable else OK,
-                "target unreachable: closest feasible posture" if unreachable else "tracking",
-                values,
+        faults = self._core.faults - self._faults_reported
+        self._faults_reported = self._core.faults
+        unreachable = bool(diagnostics.get("unreachable", False))
+        if faults:
+            level, message = ERROR, (
+                f"{faults} failed ticks held the last good posture, the last: "
+                f"{diagnostics.get('fault') or self._core.last_fault}"
             )
-        )
+        elif unreachable:
+            level, message = WARN, "target unreachable: closest feasible posture"
+        else:
+            level, message = OK, "tracking"
+        self._pub_diag.publish(diagnostic_array(self, "whole-body IK", level, message, values))
 
 
 def main() -> None:

@@ -22,3 +22,4 @@ walk_generator:
     gravity: 9.81
     min_foot_separation: 0.02
     weight_shift_time: 0.8
+    stance_wait: 1.0

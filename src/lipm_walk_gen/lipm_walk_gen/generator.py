@@ -36,7 +36,7 @@ from lipm_walk_gen.lipm import PlanarMotion
 from lipm_walk_gen.params import WalkParams
 from lipm_walk_gen.pattern import FootPose, Footstep, PatternSample
 from lipm_walk_gen.plane import ConstraintPlane
-from lipm_walk_gen.rotation import yaw_quaternion
+from lipm_walk_gen.rotation import wrap_angle, yaw_quaternion
 from lipm_walk_gen.start_stop import (
     capture_foothold,
     capture_zmp_offset,
@@ -80,8 +80,10 @@ class _Phase:
 class WalkGenerator:
     """Realtime 3D-LIPM walking pattern (see the module docstring for the timeline)."""
 
-    def __init__(self, params: WalkParams) -> None:
-        """At rest at t = 0: feet side by side at step_width, CoM midway at the origin."""
+    def __init__(self, params: WalkParams, stance: dict[Side, Pose2] | None = None) -> None:
+        """At rest at t = 0, the CoM midway between the feet: side by side at step_width about
+        the origin, or on the soles of ``stance`` (where a robot stands: a restarted pattern
+        carries on from there), the body along their mean heading."""
         self.params = params
         self.timing = StepTiming(
             params.single_support_time, params.double_support_time, params.time_constant
@@ -92,14 +94,18 @@ class WalkGenerator:
         self._command = STOP
         self._desired: tuple[StepCommand, dict[Side, State]] | None = None
         half = 0.5 * params.step_width
-        self._feet: dict[Side, Pose2] = {Side.LEFT: (0.0, half, 0.0), Side.RIGHT: (0.0, -half, 0.0)}
+        left, right = (0.0, half, 0.0), (0.0, -half, 0.0)
+        if stance is not None:  # headings within half a turn of each other, as the feet stand
+            left, (x, y, yaw) = stance[Side.LEFT], stance[Side.RIGHT]
+            right = (x, y, left[2] + wrap_angle(yaw - left[2]))
+        self._feet: dict[Side, Pose2] = {Side.LEFT: left, Side.RIGHT: right}
         self._foot_poses = {side: self._foot_pose(pose) for side, pose in self._feet.items()}
         self._placed: deque[_Step] = deque(maxlen=HISTORY)
         self._landed = 0
         self._planned: list[_Step] = []
         self._next_footstep: Footstep | None = None
         self._queue: deque[_Phase] = deque()
-        self._yaw_knots: deque[tuple[float, float]] = deque([(0.0, 0.0)])
+        self._yaw_knots: deque[tuple[float, float]] = deque([(0.0, 0.5 * (left[2] + right[2]))])
         self._t = 0.0
         self._phase = self._rest_phase(0.0)
 

@@ -60,6 +60,12 @@ SPECS: tuple[ParamSpec, ...] = (
         "Double support before the first step [s]; the one after the last step lasts 1, 1.5, 2 "
         "or 3 times this, the first that keeps the ZMP inside the feet", 0.2, 5.0,
     ),
+    ParamSpec(
+        "stance_wait", 1.0,
+        "At start-up, wait this long for the soles on `stance` (a stabilizer already running) "
+        "and start the pattern on them; none: at the origin (0 = do not wait) [s]", 0.0, 30.0,
+        read_only=True,
+    ),
 )
 
 
@@ -87,6 +93,7 @@ class WalkParams:
     gravity: float
     min_foot_separation: float
     weight_shift_time: float
+    stance_wait: float
 
     @classmethod
     def from_values(cls, values: Mapping[str, Any]) -> WalkParams:

@@ -6,6 +6,11 @@ MarkerArray and diagnostics. The walking itself is `lipm_walk_gen.generator`.
 Pattern clock: sample k describes the instant start + k / rate and carries that stamp. The
 timer normally publishes k, k + 1, ...; when it fires a whole period or more late it publishes
 the sample of the current instant instead, skips the missed ones and counts them.
+
+Start: a stabilizer already running publishes the soles of its last output on `stance`
+(transient local). For up to `stance_wait` the node waits for them and starts the pattern at
+rest on those soles, so that a restarted walk generator carries on where the robot stands;
+without them it starts at the origin of `frame_id`. The pattern clock starts then.
 """
 
 from __future__ import annotations
@@ -13,12 +18,13 @@ from __future__ import annotations
 import math
 import time
 
+import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray
-from geometry_msgs.msg import PointStamped, Twist
+from geometry_msgs.msg import PointStamped, PoseArray, Twist
 from lipm_msgs.msg import Footstep as FootstepMsg
 from lipm_msgs.msg import Footsteps, StepCommand, WalkTarget
 from rclpy.node import Node
-from rclpy.qos import QoSProfile
+from rclpy.qos import DurabilityPolicy, QoSProfile
 from rclpy.time import Time
 from std_msgs.msg import Header
 from visualization_msgs.msg import MarkerArray
@@ -27,6 +33,7 @@ from lipm_common.diagnostics import OK, WARN, diagnostic_array
 from lipm_common.node_main import run
 from lipm_common.param_spec import Value
 from lipm_common.ros_params import ParameterBinding
+from lipm_common.sides import SIDES, Side
 from lipm_common.step_command import STOP
 from lipm_common.step_command import StepCommand as CoreCommand
 from lipm_common.tick_stats import TickStats
@@ -35,6 +42,8 @@ from lipm_walk_gen.markers import footstep_markers, support_markers
 from lipm_walk_gen.messages import fill_walk_target, footstep_msg, pattern_stamp, point
 from lipm_walk_gen.params import SPECS, WalkParams
 from lipm_walk_gen.pattern import PatternSample
+from lipm_walk_gen.rotation import heading
+from lipm_walk_gen.swing import Pose2
 
 NODE_NAME = "walk_generator"
 # Parameters a walking generator can take at once; the others change the pattern's timing or
@@ -61,6 +70,14 @@ class WalkGeneratorNode(Node):
         self._pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", qos)
         self.create_subscription(StepCommand, "step_command", self._on_step_command, qos)
         self.create_subscription(Twist, "cmd_vel", self._on_cmd_vel, qos)
+        self._stance_sub = None
+        if p.stance_wait > 0.0:
+            self._stance_sub = self.create_subscription(
+                PoseArray,
+                "stance",
+                self._on_stance,
+                QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL),
+            )
 
         self._stats = TickStats()
         self._start: Time = self.get_clock().now()
@@ -130,10 +147,47 @@ class WalkGeneratorNode(Node):
             self._gen.set_command(STOP)
             self.get_logger().warn(f"no command for {timeout:g} s: stopping the walk")
 
+    # --- start -----------------------------------------------------------------------------
+    def _on_stance(self, msg: PoseArray) -> None:
+        frame_id = self._binding.params.frame_id
+        stance = stance_of(msg, frame_id)
+        if stance is None:
+            self.get_logger().warn(
+                f"ignored a stance that is not two finite soles in '{frame_id}'",
+                throttle_duration_sec=2.0,
+            )
+            return
+        self._begin(stance)
+
+    def _begin(self, stance: dict[Side, Pose2] | None) -> None:
+        """Start the pattern clock, at rest on ``stance`` (or at the origin), with the command
+        that came in meanwhile."""
+        if self._stance_sub is not None:
+            self.destroy_subscription(self._stance_sub)
+            self._stance_sub = None
+        command = self._gen.command
+        self._gen = WalkGenerator(self._binding.params, stance)
+        self._gen.set_command(command)
+        self._start = self.get_clock().now()
+        self._k = -1
+        if stance is None:
+            self.get_logger().info("no stance from a stabilizer: the pattern starts at the origin")
+        else:
+            soles = ", ".join(
+                f"{side.label} ({x:.3f}, {y:.3f}, {yaw:.3f} rad)"
+                for side, (x, y, yaw) in stance.items()
+            )
+            self.get_logger().info(f"the pattern starts where the robot stands: {soles}")
+
     # --- the 200 Hz tick -------------------------------------------------------------------
     def _on_tick(self) -> None:
         began = time.perf_counter()
         now = self.get_clock().now()
+        if self._stance_sub is not None:  # still waiting for a stance
+            if (now - self._start).nanoseconds * 1e-9 < self._binding.params.stance_wait:
+                return
+            self._begin(None)
+            now = self._start
         self._check_command_timeout(now)
         rate = self._binding.params.rate
         k_now = math.floor((now - self._start).nanoseconds * 1e-9 * rate)
@@ -206,6 +260,22 @@ class WalkGeneratorNode(Node):
                 values,
             )
         )
+
+
+def stance_of(msg: PoseArray, frame_id: str) -> dict[Side, Pose2] | None:
+    """The soles (x, y, heading) of a stance message: two finite poses, left then right, in
+    ``frame_id``; None otherwise."""
+    if msg.header.frame_id != frame_id or len(msg.poses) != 2:
+        return None
+    stance = {}
+    for side, pose in zip(SIDES, msg.poses, strict=True):
+        p, o = pose.position, pose.orientation
+        yaw = float(heading(np.array((o.x, o.y, o.z, o.w))))
+        values = (p.x, p.y, yaw)
+        if not all(map(math.isfinite, (*values, o.x, o.y, o.z, o.w))):
+            return None
+        stance[side] = values
+    return stance
 
 
 def main() -> None:

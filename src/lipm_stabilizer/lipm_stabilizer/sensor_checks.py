@@ -1,0 +1,108 @@
+"""What the feedback may take as a measurement: physical plausibility of each sensor sample.
+
+Finite is not enough. Two finite foot wrenches near the largest double overflow the ZMP
+arithmetic to inf, and the feedback turns an inf into NaN (inf - inf). So each sample is held
+to bounds that fit the robot (parameters): the magnitude of a force, a torque, an angular
+velocity and a linear acceleration, the norm of an orientation, the frame it is expressed in,
+and a stamp not ahead of the newest walk target by more than ``lead``. A refused sample is
+counted by sensor and reason (``Rejections``) and never reaches the feedback.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import Counter
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+REASONS = (
+    "non_finite",
+    "frame",
+    "quaternion",
+    "force",
+    "torque",
+    "angular_velocity",
+    "linear_acceleration",
+    "future_stamp",
+)
+"""Why a sample is refused (the keys of ``Rejections.counts`` beside the sensor)."""
+SENSORS = ("imu", "wrench")
+
+
+class ImplausibleError(ValueError):
+    """A sample refused for ``reason`` (one of ``REASONS``)."""
+
+    def __init__(self, reason: str, detail: str) -> None:
+        super().__init__(f"{reason}: {detail}")
+        self.reason = reason
+
+
+@dataclass(frozen=True)
+class SensorLimits:
+    force: float  # [N] largest foot force magnitude
+    torque: float  # [N m]
+    angular_velocity: float  # [rad/s]
+    linear_acceleration: float  # [m/s^2]
+    quaternion_tolerance: float  # largest |norm - 1| of an orientation
+    lead: float  # [s] largest stamp ahead of the newest target
+
+
+def vector(value: Any, size: int, limit: float, reason: str) -> np.ndarray:
+    """``value`` as ``size`` finite floats whose Euclidean norm is at most ``limit``.
+
+    The magnitude is bounded by its largest component first, so that no square overflows."""
+    try:
+        arr = np.asarray(value, dtype=float).reshape(-1)
+    except (TypeError, ValueError):
+        raise ImplausibleError("non_finite", f"{reason} is not numeric ({value!r})") from None
+    if arr.size != size:
+        raise ImplausibleError("non_finite", f"{reason} needs {size} numbers (got {arr.size})")
+    values = arr.tolist()
+    if not all(map(math.isfinite, values)):
+        raise ImplausibleError("non_finite", f"{reason} {values}")
+    if max(map(abs, values)) > limit or math.hypot(*values) > limit:
+        raise ImplausibleError(reason, f"|{reason}| = {math.hypot(*values):.3g} above {limit:g}")
+    return arr
+
+
+def unit_quaternion(value: Any, tolerance: float) -> np.ndarray:
+    """x, y, z, w normalised, if finite and of norm 1 within ``tolerance``."""
+    q = vector(value, 4, 1.0 + tolerance, "quaternion")
+    norm = math.hypot(*q.tolist())
+    if abs(norm - 1.0) > tolerance:
+        raise ImplausibleError("quaternion", f"norm {norm:.3g} is not 1 within {tolerance:g}")
+    return q / norm
+
+
+def stamp(value: float, newest_target: float | None, lead: float) -> float:
+    """A finite stamp at most ``lead`` after the newest target's (when there is one)."""
+    if not math.isfinite(value):
+        raise ImplausibleError("non_finite", f"stamp {value}")
+    if newest_target is not None and value - newest_target > lead:
+        raise ImplausibleError(
+            "future_stamp", f"stamp {value - newest_target:.3g} s after the newest target"
+        )
+    return float(value)
+
+
+class Rejections:
+    """Refused samples by sensor and reason, for ``/diagnostics``."""
+
+    def __init__(self) -> None:
+        self.counts: Counter[tuple[str, str]] = Counter()
+        self.last: str = ""  # the reason of the last refusal, in words
+
+    def count(self, sensor: str, err: ImplausibleError) -> None:
+        self.counts[(sensor, err.reason)] += 1
+        self.last = str(err)
+
+    def total(self, sensor: str) -> int:
+        return sum(n for (s, _), n in self.counts.items() if s == sensor)
+
+    def diagnostics(self) -> dict[str, int]:
+        """``rejected_<sensor>`` totals, and ``rejected_<sensor>_<reason>`` where non-zero."""
+        out = {f"rejected_{s}": self.total(s) for s in SENSORS}
+        out.update((f"rejected_{s}_{r}", n) for (s, r), n in sorted(self.counts.items()))
+        return out
