@@ -16,7 +16,7 @@ stabilizer:
     max_angular_velocity: 20.0  # an IMU sample whose angular velocity is larger is rejected as implausible [rad/s]
     max_linear_acceleration: 150.0  # an IMU sample whose linear acceleration is larger is rejected as implausible [m/s^2]
     quaternion_tolerance: 0.1  # an IMU orientation whose norm is off 1 by more is rejected (a closer one is normalised)
-    max_target_gap: 0.1  # walk targets at most this far apart are joined over their stamps' interval; after a longer gap, a stamp going back or a failed tick the output resumes from the last posture by a blend [s]
+    max_target_gap: 0.15  # walk targets at most this far apart are joined over their stamps' interval; after a longer gap, a stamp going back or a failed tick the output resumes from the last posture by a blend [s]
     resume_speed: 0.1  # peak speed of a sole or the CoM in the blend that resumes from the last posture [m/s]
     resume_angular_speed: 0.5  # peak angular speed of a sole or the body in the resuming blend [rad/s]
     resume_min_duration: 0.2  # shortest resuming blend [s]

@@ -112,7 +112,7 @@ SPECS: tuple[ParamSpec, ...] = (
     ),
     ParamSpec(
         "max_target_gap",
-        0.1,
+        0.15,
         "walk targets at most this far apart are joined over their stamps' interval; after a "
         "longer gap, a stamp going back or a failed tick the output resumes from the last "
         "posture by a blend [s]",

@@ -56,6 +56,12 @@ class Blend:
     def active(self) -> bool:
         return self._from is not None
 
+    def state(self) -> tuple[Tasks | None, float, float]:
+        return self._from, self._t0, self._duration
+
+    def restore(self, state: tuple[Tasks | None, float, float]) -> None:
+        self._from, self._t0, self._duration = state
+
     def start(self, t0: float, posture: Tasks, live: Tasks) -> float:
         """Begin at ``t0`` from ``posture``; returns the blend's duration."""
         distance = max(

@@ -22,6 +22,7 @@ IK carries on from that posture, and the next tick resumes from it (``Output.fau
 
 from __future__ import annotations
 
+import copy
 import math
 import time
 from dataclasses import dataclass, replace
@@ -71,6 +72,11 @@ class Output:
     measured_zmp: np.ndarray | None
     diagnostics: dict[str, Any]
     fault: str = ""  # why this tick held the last good posture ("" when it did not)
+
+
+STAMP_RESOLUTION = 1e-6
+"""[s] Stamps this close are the same instant (ROS stamps are integer nanoseconds; their sum
+as float seconds is not exact)."""
 
 
 class StabilizerFaultError(RuntimeError):
@@ -140,42 +146,6 @@ class Stabilizer:
             ),
         )
         self._ff = FeedForward(r)
-        self._reset_feedback()
-        self._limits = SensorLimits(
-            p.max_foot_force,
-            p.max_foot_torque,
-            p.max_angular_velocity,
-            p.max_linear_acceleration,
-            p.quaternion_tolerance,
-            p.max_sensor_lead,
-        )
-        self._blend = Blend(p.resume_speed, p.resume_angular_speed, p.resume_min_duration)
-        self._posture_data = r.reduced.createData()
-        data = r.full.createData()
-        pin.framesForwardKinematics(r.full, data, r.q_ref_full)
-        imu_id = r.frame_id(p.imu_frame)
-        # imu -> base rotation at the reference posture (the IK keeps the torso there)
-        self._imu_to_base = data.oMf[imu_id].rotation.T @ data.oMi[1].rotation
-        self._sole_frame = {Side.LEFT: r.left_frame_full, Side.RIGHT: r.right_frame_full}
-        self._foot_joint = {s: r.full.frames[f].parentJoint for s, f in self._sole_frame.items()}
-        self._imu: _Imu | None = None
-        self._wrench: dict[Side, _Wrench] = {}
-        self._contact = [1.0, 1.0]  # ramped contact weight of each foot for inclination control
-        self._q_prev: np.ndarray | None = None  # reduced
-        self._v_prev: np.ndarray | None = None  # None: not known yet (first output)
-        self._ff_prev: FeedForwardResult | None = None
-        self._stamp_prev: float | None = None
-        self._last: Output | None = None  # the last good output
-        self._faulted = False  # the last tick failed: the next one resumes
-        self.rejections = Rejections()
-        self.unreachable_ticks = 0
-        self.faults = 0
-        self.last_fault = ""
-        self.resumes = 0
-
-    def _reset_feedback(self) -> None:
-        """The feedback laws at rest (at start, and after a failed tick)."""
-        p, r = self.params, self.robot
         self._inclination = InclinationControl(
             p.inclination_gain,
             p.inclination_rate_gain,
@@ -196,6 +166,39 @@ class Stabilizer:
             p.step_adjust_frequency,
             r.gravity,
         )
+        self._limits = SensorLimits(
+            p.max_foot_force,
+            p.max_foot_torque,
+            p.max_angular_velocity,
+            p.max_linear_acceleration,
+            p.quaternion_tolerance,
+            p.max_sensor_lead,
+        )
+        self._blend = Blend(p.resume_speed, p.resume_angular_speed, p.resume_min_duration)
+        self._posture_data = r.reduced.createData()
+        data = r.full.createData()
+        pin.framesForwardKinematics(r.full, data, r.q_ref_full)
+        imu_id = r.frame_id(p.imu_frame)
+        # imu -> base rotation at the reference posture (the IK keeps the torso there)
+        self._imu_to_base = data.oMf[imu_id].rotation.T @ data.oMi[1].rotation
+        self._sole_frame = {Side.LEFT: r.left_frame_full, Side.RIGHT: r.right_frame_full}
+        self._foot_joint = {s: r.full.frames[f].parentJoint for s, f in self._sole_frame.items()}
+        self._imu: _Imu | None = None
+        self._wrench: dict[Side, _Wrench] = {}
+        self._contact = (1.0, 1.0)  # ramped contact weight of each foot for inclination control
+        self._q_prev: np.ndarray | None = None  # reduced
+        self._v_prev: np.ndarray | None = None  # None: not known yet (first output)
+        self._ff_prev: FeedForwardResult | None = None
+        self._dt_prev = p.dt  # the interval of _v_prev
+        self._stamp_prev: float | None = None
+        self._last: Output | None = None  # the last good output
+        self._coasted: np.ndarray | None = None  # where failed ticks coasted the output to
+        self._held = False  # failed ticks hold the output still: the next good one resumes
+        self.rejections = Rejections()
+        self.unreachable_ticks = 0
+        self.faults = 0
+        self.last_fault = ""
+        self.resumes = 0
 
     # ---- sensor input -------------------------------------------------------------------------
     def set_imu(
@@ -319,14 +322,15 @@ class Stabilizer:
             target.com + np.array((com_shift[0], com_shift[1], 0.0)),
         )
 
-    def _ramp_contacts(self, support: Support, dt: float) -> list[float]:
+    def _ramp_contacts(self, support: Support, dt: float) -> tuple[float, ...]:
         """Each sole's share of the inclination correction: 1 in contact, 0 in the air, ramped
         over the correction's time constant so that a contact change does not jerk the foot."""
         ramp = dt / self.params.inclination_time_constant
-        weights = self._contact
-        for i, contact in enumerate(_CONTACT[support]):
-            weights[i] += min(max(contact - weights[i], -ramp), ramp)
-        return weights
+        self._contact = tuple(
+            w + min(max(contact - w, -ramp), ramp)
+            for w, contact in zip(self._contact, _CONTACT[support], strict=True)
+        )
+        return self._contact
 
     def _foot_targets(
         self, target: Target, plan: _Plan, theta: np.ndarray, weights: list[float]
@@ -347,12 +351,16 @@ class Stabilizer:
 
     def _rates(self, q: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
         """Joint velocity and acceleration: backward differences of the published postures
-        (the acceleration zero while the previous velocity is not known)."""
+        (the acceleration zero while the previous velocity is not known). Each velocity is
+        the mean over its interval, so two of them lie half of each interval apart: after a
+        gap that spacing, not the tick, divides their difference."""
         nv = self.robot.reduced.nv
         if self._q_prev is None:
             return np.zeros(nv), np.zeros(nv)
         v = pin.difference(self.robot.reduced, self._q_prev, q) / dt
-        return v, np.zeros(nv) if self._v_prev is None else (v - self._v_prev) / dt
+        if self._v_prev is None:
+            return v, np.zeros(nv)
+        return v, (v - self._v_prev) / (0.5 * (dt + self._dt_prev))
 
     def _posture(self, q: np.ndarray) -> Tasks:
         """The IK targets that the reduced configuration q meets exactly."""
@@ -379,13 +387,19 @@ class Stabilizer:
         start = time.perf_counter()
         prev = self._stamp_prev
         gap = math.inf if prev is None else target.stamp - prev
-        joined = 0.0 <= gap <= self.params.max_target_gap and not self._faulted
+        joined = 0.0 <= gap <= self.params.max_target_gap + STAMP_RESOLUTION and not self._held
         dt = gap if joined and gap > 0.0 else self.params.dt  # a repeated stamp: one tick
+        state = self._feedback_state()
         try:
-            out = self._tick(target, dt, not joined, start)
+            return self._tick(target, dt, not joined, start)
         except Exception as err:  # whatever failed, the robot must not follow it
-            return self._hold(target, f"{type(err).__name__}: {err}")
-        return out
+            return self._hold(target, state, f"{type(err).__name__}: {err}")
+
+    def _feedback_state(self) -> tuple[Any, ...]:
+        """What the feedback carries from tick to tick (the laws rebind their states, never
+        change them in place, so shallow copies keep them)."""
+        return (copy.copy(self._inclination), copy.copy(self._zmp), copy.copy(self._stepping),
+                self._contact, self._blend.state())
 
     def _tick(self, target: Target, dt: float, resume: bool, start: float) -> Output:
         r = self.robot
@@ -407,7 +421,6 @@ class Stabilizer:
             self._ik.hold(self._q_prev)
             self._v_prev = np.zeros(r.reduced.nv)
             self._blend.start(target.stamp, self._posture(self._q_prev), tasks)
-            self.resumes += 1
         if self._blend.active:
             tasks = self._blend.apply(target.stamp, tasks)
         ik_start = time.perf_counter()
@@ -433,35 +446,53 @@ class Stabilizer:
             raise FloatingPointError("the output is not finite")
         # the first output's velocity is not a difference: the next acceleration is not known
         self._v_prev = v if self._q_prev is not None else None
-        self._q_prev, self._ff_prev = q, ff
+        self._q_prev, self._ff_prev, self._dt_prev = q, ff, dt
         self._stamp_prev = target.stamp
-        self._faulted = False
-        self._last = out
+        self.resumes += resume and self._last is not None
+        self._last, self._held, self._coasted = out, False, None
         self.unreachable_ticks += res.unreachable
         out.diagnostics.update(self._diagnostics(res, ff, theta, offset))
         out.diagnostics["ik_time"] = ik_time
         out.diagnostics["compute_time"] = time.perf_counter() - start
         return out
 
-    def _hold(self, target: Target, reason: str) -> Output:
-        """The last good posture at rest for a failed tick; what the failure may have poisoned
-        (feedback states, sensor samples, the IK's warm start, the feed-forward's kinematics)
-        is reset to it."""
+    def _hold(self, target: Target, state: tuple[Any, ...], reason: str) -> Output:
+        """The output of a failed tick, and what the failure may have poisoned put back as it
+        was after the last good tick (``state``: the feedback; the IK's warm start; the
+        feed-forward's kinematics), the sensor samples dropped.
+
+        Within ``max_target_gap`` of the last good tick the output coasts on from it at its
+        velocity (clamped to the position limits) and the next good tick follows on from the
+        last good one as after missing targets. Beyond, or without a velocity, the output
+        holds still where it came to, and the next good tick resumes from there by the blend.
+        """
         self.faults += 1
         self.last_fault = reason
-        self._faulted = True
-        self._reset_feedback()
+        (self._inclination, self._zmp, self._stepping, self._contact, blend) = state
+        self._blend.restore(blend)
         self._imu = None
         self._wrench.clear()
-        last, q = self._last, self._q_prev
-        if last is None or q is None:
+        last, q, v, t0 = self._last, self._q_prev, self._v_prev, self._stamp_prev
+        if last is None or q is None or t0 is None:
             raise StabilizerFaultError(f"the first tick failed: {reason}")
-        self._ik.hold(q)
-        self._ff.place(self.robot.full_q(q))
-        self._stamp_prev = target.stamp
+        r, m, p = self.robot, self.robot.reduced, self.params
+        dt = target.stamp - t0
+        if not self._held and v is not None and 0.0 < dt <= p.max_target_gap + STAMP_RESOLUTION:
+            q = np.clip(pin.integrate(m, q, v * dt), m.lowerPositionLimit, m.upperPositionLimit)
+            self._coasted = q
+        else:  # still, where the coast (if any) left the output
+            q, v = self._coasted if self._coasted is not None else q, np.zeros(m.nv)
+            self._q_prev, self._v_prev, self._dt_prev = q, v, p.dt
+            self._stamp_prev, self._held = target.stamp, True
+        self._ik.hold(self._q_prev)
+        q_full = r.full_q(q)
+        self._ff.place(r.full_q(self._q_prev))
         diagnostics = {**last.diagnostics, "fault": reason, "faults": self.faults}
-        return replace(last, v=np.zeros_like(last.v), measured_zmp=None,
-                       diagnostics=diagnostics, fault=reason)
+        return replace(
+            last, q=q_full[7:].copy(), v=r.full_v(v)[6:], base_position=q_full[0:3].copy(),
+            base_orientation=q_full[3:7].copy(), measured_zmp=None, diagnostics=diagnostics,
+            fault=reason,
+        )
 
     def _diagnostics(
         self, res: IKResult, ff: FeedForwardResult, theta: np.ndarray, offset: np.ndarray,

@@ -130,18 +130,21 @@ class StepAdjustment:
             return self.offset
         w = self._w
         swing = support.swing
+        # new dicts, never changed in place: a copy of this object keeps its state
+        offset, velocity = dict(self.offset), dict(self.velocity)
         for side in SIDES:
             swinging = side is swing and not loaded.get(side, False)
             if not swinging:
-                self.velocity[side] = np.zeros(2)  # in contact: held where it is
+                velocity[side] = np.zeros(2)  # in contact: held where it is
                 continue
             goal = np.zeros(2)
             if sensed:
                 outward = side.sign * np.array((-math.sin(support_yaw), math.cos(support_yaw)))
                 goal = landing_goal(self.error, self._gain, self._deadband, self._limit, outward)
-            o, v = self.offset[side], self.velocity[side]
+            o, v = offset[side], velocity[side]
             v = v + (w * w * (goal - o) - 2.0 * w * v) * dt
-            self.velocity[side], self.offset[side] = v, o + v * dt
+            velocity[side], offset[side] = v, o + v * dt
+        self.offset, self.velocity = offset, velocity
         self._active = any(self.offset[s].any() or self.velocity[s].any() for s in SIDES)
         return self.offset
 
