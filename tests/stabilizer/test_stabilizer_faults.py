@@ -16,6 +16,7 @@ from dataclasses import replace
 import numpy as np
 import pinocchio as pin
 import pytest
+from failing_ik import FailingIK
 from stabilizer_walks import DT, GRAVITY
 
 from lipm_common.sides import SIDES, Side
@@ -169,34 +170,10 @@ def test_a_sample_from_the_future_never_holds_the_correction() -> None:
 
 
 # ---- failing ticks --------------------------------------------------------------------------
-class FailingIK:
-    """The stabilizer's IK, failing at chosen stamps: raising, or answering NaN."""
-
-    def __init__(self, ik, raise_at: set[float], nan_at: set[float]) -> None:
-        self._ik, self._raise, self._nan = ik, raise_at, nan_at
-        self.stamp = 0.0
-
-    def solve(self, *args):
-        if round(self.stamp, 6) in self._raise:
-            raise RuntimeError("singular base Jacobian")
-        res = self._ik.solve(*args)
-        if round(self.stamp, 6) in self._nan:
-            return replace(res, q=np.full_like(res.q, np.nan))
-        return res
-
-    def hold(self, q):
-        self._ik.hold(q)
-
-
 def test_a_failing_tick_holds_the_last_posture_and_the_walk_recovers() -> None:
     stab = make()
-    failing = FailingIK(stab._ik, raise_at={1.0, 1.005}, nan_at={2.0})
-    stab._ik = failing
-    pattern = Pattern()
-    outputs = []
-    for t in stamps(0.0, 4.0):
-        failing.stamp = t
-        outputs.append((t, stab.update(pattern.target(t))))
+    stab._ik = FailingIK(stab._ik, raise_on={200, 201}, nan_on={400})  # at 1, 1.005 and 2 s
+    outputs = run(stab, Pattern(), stamps(0.0, 4.0))
     faults = {round(t, 6): out for t, out in outputs if out.fault}
     assert sorted(faults) == [1.0, 1.005, 2.0]
     assert "singular base Jacobian" in faults[1.0].fault
@@ -216,13 +193,8 @@ def test_failing_ticks_longer_than_max_target_gap_resume_by_the_blend() -> None:
     """Failed ticks coast for max_target_gap, then hold still; the next good tick resumes
     from the held posture by the blend."""
     stab = make()
-    failing = FailingIK(stab._ik, raise_at={round(t, 6) for t in stamps(1.0, 1.5)}, nan_at=set())
-    stab._ik = failing
-    pattern = Pattern()
-    outputs = []
-    for t in stamps(0.0, 3.0):
-        failing.stamp = t
-        outputs.append((t, stab.update(pattern.target(t))))
+    stab._ik = FailingIK(stab._ik, raise_on=set(range(200, 300)))  # from 1 s to 1.5 s
+    outputs = run(stab, Pattern(), stamps(0.0, 3.0))
     failed = [out for _, out in outputs if out.fault]
     coasting = round(stab.params.max_target_gap / DT)
     held = failed[coasting:]
@@ -235,7 +207,7 @@ def test_failing_ticks_longer_than_max_target_gap_resume_by_the_blend() -> None:
 
 def test_the_first_tick_failing_has_no_posture_to_hold() -> None:
     stab = make()
-    stab._ik = FailingIK(stab._ik, raise_at={0.0}, nan_at=set())
+    stab._ik = FailingIK(stab._ik, raise_on={0})
     with pytest.raises(StabilizerFaultError, match="singular base Jacobian"):
         stab.update(Pattern().target(0.0))
 

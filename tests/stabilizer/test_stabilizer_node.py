@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import sys
 
 import numpy as np
 import pytest
@@ -10,7 +11,7 @@ from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import WrenchStamped
 from lipm_msgs.msg import WalkTarget
 from rclpy.serialization import serialize_message
-from sensor_msgs.msg import JointState
+from sensor_msgs.msg import Imu, JointState
 from std_msgs.msg import Header
 
 from lipm_common.step_command import StepCommand
@@ -130,3 +131,129 @@ def test_malformed_walk_targets_are_not_answered_and_are_counted(ros, nodes):
     answered = [stamp(m) for m in joints.messages]
     assert set(answered) <= set(good) and len(answered) == len(set(answered))
     assert "rejected a walk_target" in proc.output()
+
+
+def _diagnostic_levels(arrays: list[DiagnosticArray]) -> list[tuple[int, str]]:
+    return [
+        (int.from_bytes(status.level, "little") if isinstance(status.level, bytes)
+         else int(status.level), status.message)
+        for array in arrays for status in array.status if status.name.startswith("stabilizer")
+    ]
+
+
+def _send(ros, pub, targets: list[WalkTarget], at: dict[int, object]) -> None:
+    """Publish the targets at about 200 Hz; ``at[k]()`` runs just before target k."""
+    for k, msg in enumerate(targets):
+        if k in at:
+            at[k]()
+        pub.publish(msg)
+        ros.spin_for(0.004)
+
+
+def test_implausible_sensor_messages_are_refused_by_reason(ros, nodes):
+    """Finite wrenches near the largest double on both feet (they used to overflow the ZMP and
+    turn every later output to NaN), an IMU in no frame and in an unknown one, and a leaning
+    IMU stamped 11 days ahead: each refused and counted by its reason, the output finite and
+    free of any correction."""
+    joints = ros.subscribe(JointState, "joint_states")
+    diagnostics = ros.subscribe(DiagnosticArray, "/diagnostics")
+    proc = nodes.start("lipm_stabilizer", "stabilizer")
+    pub = ros.publisher(WalkTarget, "walk_target", depth=400)
+    imu = ros.publisher(Imu, "imu")
+    wrenches = {side: ros.publisher(WrenchStamped, f"{side}_foot_wrench")
+                for side in ("left", "right")}
+    for p in (pub, imu, *wrenches.values()):
+        assert ros.wait_for_subscriber(p, timeout=30.0), proc.output()
+    targets = _targets(500)
+    big = sys.float_info.max
+
+    def huge_wrenches(stamp) -> None:
+        for side, p in wrenches.items():
+            msg = WrenchStamped(header=Header(stamp=stamp, frame_id=f"{side}_sole_link"))
+            msg.wrench.force.z = 0.5 * big
+            msg.wrench.torque.x = msg.wrench.torque.y = big
+            p.publish(msg)
+
+    def imu_in(frame: str, stamp) -> None:
+        msg = Imu(header=Header(stamp=stamp, frame_id=frame))
+        msg.orientation.y, msg.orientation.w = math.sin(0.04), math.cos(0.04)  # leaning 0.08 rad
+        msg.linear_acceleration.z = 9.81
+        imu.publish(msg)
+
+    def eleven_days_ahead(stamp):
+        return type(stamp)(sec=stamp.sec + 11 * 86400, nanosec=stamp.nanosec)
+
+    at = {}
+    for k in range(100, 400, 20):
+        stamp = targets[k - 1].header.stamp
+        at[k] = (lambda s=stamp: huge_wrenches(s)) if k < 200 else (
+            (lambda s=stamp: imu_in("", s)) if k < 260 else (
+                (lambda s=stamp: imu_in("no_such_link", s)) if k < 320 else
+                (lambda s=stamp: imu_in("imu_link", eleven_days_ahead(s)))))
+    _send(ros, pub, targets, at)
+    assert ros.wait_for(lambda: len(joints) >= len(targets), timeout=10.0), proc.output()
+    value = lambda key: _diagnostic_value(diagnostics.messages, key)  # noqa: E731
+    assert ros.wait_for(lambda: value("rejected_imu_future_stamp") is not None, timeout=5.0), (
+        proc.output())
+    ros.spin_for(1.2)
+    assert int(value("rejected_wrench_force") or 0) >= 2  # checked before the torque
+    assert int(value("rejected_imu_frame")) >= 2
+    assert int(value("rejected_imu_future_stamp")) >= 1
+    assert value("inclination_correction") == str(np.zeros(2))
+    assert value("com_offset") == str(np.zeros(2))
+    values = np.array([m.position + m.velocity + m.effort for m in joints.messages])
+    assert np.isfinite(values).all()
+    assert "rejected an imu message: frame" in proc.output()
+
+
+def test_a_failing_tick_is_reported_and_the_node_walks_on(ros):
+    """The core's IK raising (as the compiled kernels can) and answering NaN, in a stabilizer
+    node spun in this process: every target still gets a finite joint state, /diagnostics
+    reports ERROR with the reason, and the node keeps walking."""
+    import threading
+
+    import rclpy
+    from failing_ik import FailingIK
+    from rclpy.executors import SingleThreadedExecutor
+
+    from lipm_stabilizer.stabilizer_node import StabilizerNode
+
+    joints = ros.subscribe(JointState, "joint_states")
+    diagnostics = ros.subscribe(DiagnosticArray, "/diagnostics")
+    rclpy.init()  # the node's own (default) context, its own participant
+    errors: list[BaseException] = []
+    try:
+        node = StabilizerNode()
+        node._core._ik = FailingIK(node._core._ik, raise_on={100, 101}, nan_on={200})
+        executor = SingleThreadedExecutor()
+        executor.add_node(node)
+
+        def spin() -> None:
+            try:
+                while rclpy.ok():
+                    executor.spin_once(timeout_sec=0.05)
+            except BaseException as err:  # the node dying is what this test looks for
+                errors.append(err)
+
+        thread = threading.Thread(target=spin, daemon=True)
+        thread.start()
+        pub = ros.publisher(WalkTarget, "walk_target", depth=400)
+        assert ros.wait_for_subscriber(pub, timeout=30.0)
+        targets = _targets(400)
+        _send(ros, pub, targets, {})
+        assert ros.wait_for(lambda: len(joints) >= len(targets) or errors, timeout=10.0)
+        assert not errors, errors
+        assert ros.wait_for(
+            lambda: any(level == 2 for level, _ in _diagnostic_levels(diagnostics.messages)),
+            timeout=5.0,
+        )
+    finally:
+        rclpy.shutdown()
+        thread.join(timeout=5.0)
+    assert len(joints) == len(targets)
+    values = np.array([m.position + m.velocity + m.effort for m in joints.messages])
+    assert np.isfinite(values).all()
+    messages = [msg for level, msg in _diagnostic_levels(diagnostics.messages) if level == 2]
+    assert any("singular base Jacobian" in m or "not finite" in m for m in messages), messages
+    q = np.array([m.position for m in joints.messages])
+    assert np.ptp(q[250:], axis=0).max() > 0.01, "the legs stopped after the faults"

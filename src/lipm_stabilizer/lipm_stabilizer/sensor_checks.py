@@ -54,17 +54,16 @@ def vector(value: Any, size: int, limit: float, reason: str) -> np.ndarray:
 
     The magnitude is bounded by its largest component first, so that no square overflows."""
     try:
-        arr = np.asarray(value, dtype=float).reshape(-1)
+        values = [float(v) for v in value]
     except (TypeError, ValueError):
         raise ImplausibleError("non_finite", f"{reason} is not numeric ({value!r})") from None
-    if arr.size != size:
-        raise ImplausibleError("non_finite", f"{reason} needs {size} numbers (got {arr.size})")
-    values = arr.tolist()
+    if len(values) != size:
+        raise ImplausibleError("non_finite", f"{reason} needs {size} numbers (got {len(values)})")
     if not all(map(math.isfinite, values)):
         raise ImplausibleError("non_finite", f"{reason} {values}")
     if max(map(abs, values)) > limit or math.hypot(*values) > limit:
         raise ImplausibleError(reason, f"|{reason}| = {math.hypot(*values):.3g} above {limit:g}")
-    return arr
+    return np.array(values)
 
 
 def unit_quaternion(value: Any, tolerance: float) -> np.ndarray:

@@ -49,12 +49,12 @@ NODE_NAME = "stabilizer"
 STANCE_RATE = 10.0  # [Hz] a (re)started walk generator waits for one, nothing faster is needed
 
 
-def _xyz(v) -> np.ndarray:
-    return np.array((v.x, v.y, v.z))
+def _xyz(v) -> tuple[float, float, float]:
+    return v.x, v.y, v.z
 
 
-def _xyzw(q) -> np.ndarray:
-    return np.array((q.x, q.y, q.z, q.w))
+def _xyzw(q) -> tuple[float, float, float, float]:
+    return q.x, q.y, q.z, q.w
 
 
 def _set_xyz(msg: Point, v: np.ndarray) -> None:
