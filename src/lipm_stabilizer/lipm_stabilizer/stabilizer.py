@@ -185,7 +185,8 @@ class Stabilizer:
         self._foot_joint = {s: r.full.frames[f].parentJoint for s, f in self._sole_frame.items()}
         self._imu: _Imu | None = None
         self._wrench: dict[Side, _Wrench] = {}
-        self._contact = (1.0, 1.0)  # ramped contact weight of each foot for inclination control
+        # ramped contact weight of each foot for inclination control
+        self._contact: tuple[float, ...] = (1.0, 1.0)
         self._q_prev: np.ndarray | None = None  # reduced
         self._v_prev: np.ndarray | None = None  # None: not known yet (first output)
         self._ff_prev: FeedForwardResult | None = None
@@ -333,7 +334,7 @@ class Stabilizer:
         return self._contact
 
     def _foot_targets(
-        self, target: Target, plan: _Plan, theta: np.ndarray, weights: list[float]
+        self, target: Target, plan: _Plan, theta: np.ndarray, weights: tuple[float, ...]
     ) -> list[pin.SE3]:
         """Sole targets at the plan's positions, each rotated about the plan's ZMP by its
         ``weights`` share of the inclination correction theta."""
@@ -484,9 +485,11 @@ class Stabilizer:
             q, v = self._coasted if self._coasted is not None else q, np.zeros(m.nv)
             self._q_prev, self._v_prev, self._dt_prev = q, v, p.dt
             self._stamp_prev, self._held = target.stamp, True
-        self._ik.hold(self._q_prev)
+        good = self._q_prev  # the warm start and kinematics of the next tick
+        assert good is not None
+        self._ik.hold(good)
         q_full = r.full_q(q)
-        self._ff.place(r.full_q(self._q_prev))
+        self._ff.place(r.full_q(good))
         diagnostics = {**last.diagnostics, "fault": reason, "faults": self.faults}
         return replace(
             last, q=q_full[7:].copy(), v=r.full_v(v)[6:], base_position=q_full[0:3].copy(),
