@@ -8,8 +8,10 @@ import math
 import numpy as np
 import pytest
 from diagnostic_msgs.msg import DiagnosticArray
-from geometry_msgs.msg import Twist
+from geometry_msgs.msg import Pose, PoseArray, Twist
 from lipm_msgs.msg import Footsteps, StepCommand, WalkTarget
+from rclpy.qos import DurabilityPolicy, QoSProfile
+from std_msgs.msg import Header
 
 pytestmark = pytest.mark.ros
 
@@ -199,3 +201,49 @@ def test_markers_show_soles_support_polygon_and_the_zmp_inside_it(ros, nodes):
             zmp = by_ns["zmp"].pose.position
             assert ring[0] == ring[-1] and len(ring) >= 5
             assert _inside((zmp.x, zmp.y), ring), (zmp, ring)
+
+
+def _stance(frame_id: str, left: tuple, right: tuple) -> PoseArray:
+    """Two soles as the stabilizer publishes them: x, y, heading each."""
+    msg = PoseArray(header=Header(frame_id=frame_id))
+    for x, y, yaw in (left, right):
+        pose = Pose()
+        pose.position.x, pose.position.y = x, y
+        pose.orientation.z, pose.orientation.w = math.sin(0.5 * yaw), math.cos(0.5 * yaw)
+        msg.poses.append(pose)
+    return msg
+
+
+def test_a_walk_generator_starts_on_the_stance_a_stabilizer_publishes(ros, nodes):
+    """A stance already published (transient local, as the stabilizer does) is where the
+    pattern starts, at rest; commands then walk on from there."""
+    stance = ros.node.create_publisher(
+        PoseArray, "stance", QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+    )
+    left, right = (2.0, -0.9, 0.5), (2.07, -1.05, 0.5)
+    stance.publish(_stance("odom", left, right))
+    targets, proc = _start(ros, nodes)
+    first = targets.messages[0]
+    for foot, (x, y, yaw) in ((first.left_foot, left), (first.right_foot, right)):
+        assert (foot.position.x, foot.position.y) == pytest.approx((x, y), abs=1e-9)
+        assert 2.0 * math.atan2(foot.orientation.z, foot.orientation.w) == pytest.approx(yaw)
+    mid = (0.5 * (left[0] + right[0]), 0.5 * (left[1] + right[1]))
+    assert (first.com.x, first.com.y) == pytest.approx(mid, abs=1e-9)
+    assert "the pattern starts where the robot stands" in proc.output()
+    pub = ros.publisher(StepCommand, "step_command")
+    _walk_for(ros, pub, 3.0, stride_x=0.2)
+    last = targets.messages[-1]
+    heading_x = math.cos(0.5) * (last.com.x - mid[0]) + math.sin(0.5) * (last.com.y - mid[1])
+    assert heading_x > 0.1, "did not walk on along the stance's heading"
+
+
+def test_without_a_stance_the_pattern_starts_at_the_origin(ros, nodes):
+    stance = ros.node.create_publisher(
+        PoseArray, "stance", QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+    )
+    stance.publish(_stance("map", (2.0, 0.1, 0.0), (2.0, -0.1, 0.0)))  # not the walk's frame
+    targets, proc = _start(ros, nodes, "stance_wait:=3.0")
+    first = targets.messages[0]
+    assert (first.com.x, first.com.y) == pytest.approx((0.0, 0.0), abs=1e-12)
+    assert "ignored a stance" in proc.output()
+    assert "the pattern starts at the origin" in proc.output()

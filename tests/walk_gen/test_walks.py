@@ -17,7 +17,7 @@ from hypothesis import strategies as st
 
 from lipm_analysis.recording import WalkRecording
 from lipm_analysis.walk_checks import violations
-from lipm_common.sides import Support
+from lipm_common.sides import Side, Support
 from lipm_common.step_command import StepCommand
 from lipm_walk_gen import scenarios
 from lipm_walk_gen.generator import HISTORY, WalkGenerator
@@ -331,3 +331,34 @@ def test_restart_with_new_timing_keeps_the_stance() -> None:
     rec = WalkRecording.from_samples([new.sample(t + k / 200) for k in range(1200)])
     assert violations(rec, FIG5) == []
     assert placed(new)[-1].touchdown - placed(new)[-2].touchdown == pytest.approx(0.5)
+
+
+@pytest.mark.parametrize(
+    "stance",
+    [
+        # mid-stride, one foot ahead (as a walk generator that died mid-walk left them)
+        {Side.LEFT: (1.30, 0.55, 0.1), Side.RIGHT: (1.18, 0.37, 0.1)},
+        # turned half round, the headings either side of +-pi
+        {Side.LEFT: (-2.0, 1.0, math.pi - 0.05), Side.RIGHT: (-2.02, 1.17, -math.pi + 0.05)},
+    ],
+)
+def test_a_pattern_started_on_a_stance_stands_there_and_walks_on(stance) -> None:
+    """At rest on the given soles, the CoM midway and the body along their mean heading; then
+    a walk from there keeps every invariant, the feet never turning round."""
+    gen = WalkGenerator(TALOS, stance)
+    first = gen.sample(0.0)
+    for side, foot in ((Side.LEFT, first.left_foot), (Side.RIGHT, first.right_foot)):
+        x, y, yaw = stance[side]
+        assert np.allclose(foot.position, (x, y, 0.0))
+        assert math.cos(float(heading(foot.quaternion)) - yaw) == pytest.approx(1.0)
+    mid = 0.5 * (np.array(stance[Side.LEFT][:2]) + np.array(stance[Side.RIGHT][:2]))
+    assert np.allclose(first.com[:2], mid) and not first.com_velocity.any()
+    mean = math.atan2(sum(math.sin(p[2]) for p in stance.values()),
+                      sum(math.cos(p[2]) for p in stance.values()))
+    assert math.cos(float(heading(first.base_orientation)) - mean) == pytest.approx(1.0)
+    gen.set_command(StepCommand(True, 0.15, 0.0, 0.1))
+    samples = [gen.sample(k / 200) for k in range(1, 1600)]
+    rec = WalkRecording.from_samples([first, *samples])
+    assert violations(rec, TALOS) == []
+    yaws = np.unwrap([float(heading(s.left_foot.quaternion)) for s in [first, *samples]])
+    assert np.abs(np.diff(yaws)).max() < 0.05  # no foot spins round
