@@ -189,6 +189,25 @@ def test_a_failing_tick_holds_the_last_posture_and_the_walk_recovers() -> None:
     assert outputs[-1][1].base_position[0] > outputs[420][1].base_position[0] + 0.2
 
 
+def test_a_failing_tick_leaves_the_feedback_as_the_last_good_tick_did() -> None:
+    """With a leaning IMU the corrections are under way; a failed tick neither resets them
+    nor lets its own update through: the next good tick continues them."""
+    stab = make()
+    stab._ik = FailingIK(stab._ik, raise_on={300})
+    lean = pin.Quaternion(pin.exp3(np.array([0.0, 0.05, 0.0])) @ stab._imu_to_base.T).coeffs()
+    pattern = Pattern()
+    corrections = []
+    for t in stamps(0.0, 2.0):
+        assert stab.set_imu(t, IMU, lean, [0.0, 0.0, 0.0], UP)
+        out = stab.update(pattern.target(t))
+        d = out.diagnostics
+        corrections.append(np.concatenate([d["inclination_correction"], d["com_offset"]]))
+    corrections = np.array(corrections)
+    assert np.abs(corrections[299]).max() > 5e-3  # under way before the failure
+    step = np.abs(np.diff(corrections, axis=0)).max(axis=1)
+    assert step[299:302].max() < 2 * step[295:299].max() + 1e-9, step[295:302]
+
+
 def test_failing_ticks_longer_than_max_target_gap_resume_by_the_blend() -> None:
     """Failed ticks coast for max_target_gap, then hold still; the next good tick resumes
     from the held posture by the blend."""

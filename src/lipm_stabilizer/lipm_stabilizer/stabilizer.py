@@ -13,16 +13,14 @@ the pure feed-forward IK (exactly so when no sensor data ever arrived). A sample
 plausibility checks of ``sensor_checks`` to be used at all.
 
 Continuity: targets at most ``max_target_gap`` apart are joined over their stamps' interval
-(the per-tick motion bound, the finite differences). After a longer gap, a stamp going back or
-a failed tick, the output carries on from the last posture at rest by the blend of ``resume``.
-A tick that raises or whose output is not finite changes nothing the next tick uses: the output
-is the last good posture at rest, the feedback states and the sensor samples are dropped, the
-IK carries on from that posture, and the next tick resumes from it (``Output.fault`` says why).
+(the per-tick motion bound, the finite differences). After a longer gap or a stamp going back
+the output carries on from the last posture at rest by the blend of ``resume``. A tick that
+raises or whose output is not finite changes nothing the next tick uses (``_hold``): its output
+coasts on from the last good one, then holds still; ``Output.fault`` says why.
 """
 
 from __future__ import annotations
 
-import copy
 import math
 import time
 from dataclasses import dataclass, replace
@@ -398,9 +396,9 @@ class Stabilizer:
 
     def _feedback_state(self) -> tuple[Any, ...]:
         """What the feedback carries from tick to tick (the laws rebind their states, never
-        change them in place, so shallow copies keep them)."""
-        return (copy.copy(self._inclination), copy.copy(self._zmp), copy.copy(self._stepping),
-                self._contact, self._blend.state())
+        change them in place, so copies of their attributes keep them)."""
+        laws = (self._inclination, self._zmp, self._stepping)
+        return tuple(vars(law).copy() for law in laws), self._contact, self._blend.state()
 
     def _tick(self, target: Target, dt: float, resume: bool, start: float) -> Output:
         r = self.robot
@@ -469,7 +467,9 @@ class Stabilizer:
         """
         self.faults += 1
         self.last_fault = reason
-        (self._inclination, self._zmp, self._stepping, self._contact, blend) = state
+        laws, self._contact, blend = state
+        for law, saved in zip((self._inclination, self._zmp, self._stepping), laws, strict=True):
+            vars(law).update(saved)
         self._blend.restore(blend)
         self._imu = None
         self._wrench.clear()
