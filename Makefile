@@ -11,7 +11,7 @@ SCENARIO ?= paper_experiment
 SIM ?= 0
 RTF ?= 0.5
 
-.PHONY: setup build test test-unit lint bench sim-eval demo clean
+.PHONY: setup build test test-unit lint bench reliability sim-eval demo clean
 
 setup build:
 	@bash scripts/setup.sh
@@ -31,6 +31,13 @@ lint: setup
 # make bench is a quick pass.
 bench: setup
 	@$(IN_ENV) python bench/run_benches.py
+
+# The reliability suite at length (minutes; tests/ros/test_reliability.py is its short version):
+# garbage sensors, killed and restarted nodes, target gaps, floods, parameter fuzz, a soak.
+# RELIABILITY_SECONDS (default 60) is the length of the long scenarios.
+RELIABILITY_SECONDS ?= 60
+reliability: setup
+	@$(IN_ENV) python bench/reliability.py --seconds "$(RELIABILITY_SECONDS)"
 
 # The paper's gamepad walk through the whole ROS graph: bag, pictures and summary in demo_output/
 # (SIM=1: with the simulator in the loop, in demo_output/sim/).
