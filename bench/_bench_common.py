@@ -54,13 +54,16 @@ def emit_summary(name: str, items: dict[str, str]) -> None:
 
 
 def isolated_ros_env(base: dict[str, str] | None = None) -> dict[str, str]:
-    """Environment for a benchmark's ROS processes: a domain of its own, this machine only.
+    """Environment for a benchmark's ROS processes: a domain of its own, this machine only,
+    over UDP (``lipm_bringup.dds``: no shared-memory transport, whose port check stalls a
+    publish for 333 ms after a process joins).
 
-    Domains 200..229 (tests use 100..199, demos 1..99), picked from the PID.
+    Domains 200..229 (tests use 1..101, demos 1..101 too, from their PIDs), picked from the PID.
     """
+    from lipm_bringup.dds import localhost_env
+
     env = dict(os.environ if base is None else base)
-    env["ROS_DOMAIN_ID"] = str(200 + os.getpid() % 30)
-    env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+    env.update(localhost_env(200 + os.getpid() % 30))
     return env
 
 

@@ -45,7 +45,7 @@ from _bench_common import (
 )
 
 ENV = isolated_ros_env()
-os.environ.update({k: ENV[k] for k in ("ROS_DOMAIN_ID", "ROS_AUTOMATIC_DISCOVERY_RANGE")})
+os.environ.update(ENV)  # this process's probe joins the same domain and transport
 sys.path.insert(0, str(REPO / "tests"))
 
 import rclpy  # noqa: E402

@@ -10,8 +10,10 @@
   tests are ``ros``.
 - Hypothesis: the ``ci`` profile (``HYPOTHESIS_PROFILE=ci``, as ``.ci/run`` sets it) is
   derandomised, so CI runs the same examples every time.
-- ROS: one DDS domain per test run (1..101, from the PID), discovery on this machine only, set
-  before rclpy starts so the test process and every node it starts share it.
+- ROS: one DDS domain per test run (1..101, from the PID), discovery on this machine only over
+  UDP (``lipm_bringup.dds``: Fast DDS's shared-memory transport stalls a publish for 333 ms
+  after a process joins, and the tests start and kill processes), set before rclpy starts so
+  the test process and every node it starts share it.
 """
 
 from __future__ import annotations
@@ -39,8 +41,9 @@ lipm_stabilizer.__path__.extend(
     str(p) for p in REPO.glob("install/lipm_stabilizer/lib/python*/site-packages/lipm_stabilizer")
 )
 
-os.environ["ROS_DOMAIN_ID"] = str(1 + os.getpid() % 101)
-os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+from lipm_bringup.dds import localhost_env  # noqa: E402
+
+os.environ.update(localhost_env(1 + os.getpid() % 101))
 
 settings.register_profile("dev", deadline=None)
 settings.register_profile(

@@ -1,7 +1,7 @@
 """Start node executables as subprocesses and talk to them from the test, through ROS.
 
-Every process gets the test run's own ``ROS_DOMAIN_ID`` with
-``ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST``, so parallel runs on one machine never see each
+Every process gets the test run's own ``ROS_DOMAIN_ID`` with discovery on this machine only
+(``lipm_bringup.dds``, set by ``conftest``), so parallel runs on one machine never see each
 other; waits poll the ROS graph instead of sleeping blindly; ``NodeProcesses.stop_all`` ends
 exactly the processes this harness started, by PID (and their process groups).
 """

@@ -128,6 +128,28 @@ def test_an_implausible_sample_is_refused_and_counted_by_reason(sensor, reason, 
     assert out.measured_zmp is None
 
 
+def test_a_sample_must_follow_on_from_the_one_it_replaces() -> None:
+    """Not stamped before it; an orientation turned no further than the largest angular
+    velocity allows in between (plus noise)."""
+    stab = make()
+    pattern = Pattern()
+    stab.update(pattern.target(0.0))
+    turned = lambda angle: pin.Quaternion(pin.exp3(np.array([angle, 0.0, 0.0]))).coeffs()  # noqa: E731
+    assert stab.set_imu(0.0, IMU, QUAT, [0.0, 0.0, 0.0], UP)
+    assert not stab.set_imu(0.001, IMU, turned(0.2), [0.0, 0.0, 0.0], UP)  # 200 rad/s
+    assert stab.set_imu(0.001, IMU, turned(0.025), [0.0, 0.0, 0.0], UP)  # 20 rad/s + noise
+    assert not stab.set_imu(0.0005, IMU, turned(0.025), [0.0, 0.0, 0.0], UP)
+    assert stab.set_wrench(Side.LEFT, 0.002, SOLE, FORCE, [0.0] * 3)
+    assert not stab.set_wrench(Side.LEFT, 0.001, SOLE, FORCE, [0.0] * 3)
+    assert stab.set_wrench(Side.RIGHT, 0.001, "right_sole_link", FORCE, [0.0] * 3)  # its own
+    counts = stab.rejections.counts
+    assert counts[("imu", "orientation_jump")] == 1 and counts[("imu", "out_of_order")] == 1
+    assert counts[("wrench", "out_of_order")] == 1
+    # after sensor_timeout without a sample, any orientation starts afresh
+    stab.update(pattern.target(0.2))
+    assert stab.set_imu(0.2, IMU, turned(0.3), [0.0, 0.0, 0.0], UP)
+
+
 def test_plausible_samples_of_the_limits_and_subnormals_are_taken() -> None:
     stab = make()
     stab.update(Pattern().target(0.0))

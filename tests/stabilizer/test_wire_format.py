@@ -10,16 +10,18 @@ import struct
 
 import numpy as np
 import pytest
+from geometry_msgs.msg import Wrench, WrenchStamped
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from lipm_msgs.msg import WalkTarget
 from rclpy.serialization import deserialize_message, serialize_message
-from sensor_msgs.msg import JointState
+from sensor_msgs.msg import Imu, JointState
+from std_msgs.msg import Header
 
 from lipm_common import cdr
-from lipm_stabilizer.stabilizer_node import take_walk_target, target_from_msg
+from lipm_stabilizer.stabilizer_node import take_imu, take_walk_target, take_wrench, target_from_msg
 from lipm_stabilizer.walk_target import Target
-from lipm_stabilizer.wire import JointStateWriter, walk_target
+from lipm_stabilizer.wire import IMU_FIELDS, WRENCH_FIELDS, JointStateWriter, walk_target
 
 pytestmark = pytest.mark.unit
 
@@ -171,3 +173,51 @@ def test_truncated_or_invalid_walk_targets_are_value_errors() -> None:
     msg.com.y = float("nan")
     with pytest.raises(ValueError, match="com"):
         take_walk_target(serialize_message(msg))
+
+
+def test_the_sensor_tables_are_the_messages() -> None:
+    assert list(IMU_FIELDS) == list(Imu.get_fields_and_field_types().items())
+    assert list(WRENCH_FIELDS) == list(WrenchStamped.get_fields_and_field_types().items())
+    assert list(Wrench.get_fields_and_field_types().values()) == ["geometry_msgs/Vector3"] * 2
+
+
+any_double = st.floats(allow_nan=True, allow_infinity=True)
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    frame_ids,
+    st.integers(0, 2**31 - 1),
+    st.integers(0, 999_999_999),
+    st.lists(any_double, min_size=37, max_size=37),
+)
+def test_raw_sensor_messages_read_as_rclpy_writes_them(frame, sec, nanosec, x) -> None:
+    """Every double, NaN and infinities too, lands where the message has it."""
+    header = Header(frame_id=frame)
+    header.stamp.sec, header.stamp.nanosec = sec, nanosec
+    msg = Imu(header=header)
+    o, w, a = msg.orientation, msg.angular_velocity, msg.linear_acceleration
+    o.x, o.y, o.z, o.w = x[0:4]
+    msg.orientation_covariance = x[4:13]
+    w.x, w.y, w.z = x[13:16]
+    msg.angular_velocity_covariance = x[16:25]
+    a.x, a.y, a.z = x[25:28]
+    msg.linear_acceleration_covariance = x[28:37]
+    stamp, frame_id, orientation, rate, acceleration = take_imu(serialize_message(msg))
+    assert stamp == sec + nanosec * 1e-9 and frame_id == frame
+    np.testing.assert_array_equal(np.array([*orientation, *rate, *acceleration]),
+                                  np.array([*x[0:4], *x[13:16], *x[25:28]]))
+    ws = WrenchStamped(header=header)
+    f, t = ws.wrench.force, ws.wrench.torque
+    f.x, f.y, f.z, t.x, t.y, t.z = x[:6]
+    stamp, frame_id, force, torque = take_wrench(serialize_message(ws))
+    assert stamp == sec + nanosec * 1e-9 and frame_id == frame
+    np.testing.assert_array_equal(np.array([*force, *torque]), np.array(x[:6]))
+
+
+def test_truncated_sensor_messages_are_refused() -> None:
+    for data in (serialize_message(Imu()), serialize_message(WrenchStamped())):
+        for cut in (3, 10, len(data) - 1):
+            reader = take_imu if len(data) > 200 else take_wrench
+            with pytest.raises(ValueError):
+                reader(data[:cut])

@@ -42,6 +42,7 @@ from rclpy.signals import SignalHandlerOptions
 
 from lipm_analysis import plot_walk
 from lipm_analysis.bag_io import SIM_TOPICS, WALK_TOPICS, BagWriter, bag_writer
+from lipm_bringup.dds import localhost_env
 from lipm_bringup.graph import NodeSpec, load_graph
 from lipm_teleop.params import DEFAULT_PROFILE
 from lipm_teleop.scenario import ScenarioError, load_scenario
@@ -270,7 +271,7 @@ def record(
 ) -> None:
     """Run the graph (with the simulator at ``real_time_factor`` if ``sim``) with the scenario
     and record it into ``bag``; stop everything after."""
-    env = {**os.environ, "ROS_DOMAIN_ID": str(domain), "ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST"}
+    env = {**os.environ, **localhost_env(domain)}  # this machine only, over UDP (``dds``)
     os.environ.update(env)  # this process's recorder joins the same domain
     log_dir = bag.parent / "logs"
     log_dir.mkdir(parents=True, exist_ok=True)

@@ -40,6 +40,7 @@ from lipm_common.diagnostics import ERROR, OK, diagnostic_array
 from lipm_common.node_main import run
 from lipm_common.ros_params import ParameterBinding, ParameterError
 from lipm_common.sides import SIDES, Side
+from lipm_common.throttle import Throttle
 from lipm_common.tick_stats import TickStats
 from lipm_sim.params import LIVE_PARAMETERS, SPECS, SimParams
 from lipm_sim.robot import make_simulation
@@ -93,6 +94,7 @@ class SimulatorNode(Node):
         self._sole_frames = {Side.LEFT: p.left_foot_frame, Side.RIGHT: p.right_foot_frame}
         self._rejected = 0
         self._stats = TickStats()
+        self._throttle = Throttle(5.0)  # [s] between two warnings of one kind
         self._schedule_push(p)
         wall = Clock(clock_type=ClockType.STEADY_TIME)
         self._wall = wall
@@ -134,7 +136,8 @@ class SimulatorNode(Node):
                 raise ValueError("non-finite values")
         except (KeyError, ValueError) as err:
             self._rejected += 1
-            self.get_logger().warn(f"rejected a joint_command: {err}", throttle_duration_sec=5.0)
+            if self._throttle.ready("joint_command"):
+                self.get_logger().warn(f"rejected a joint_command: {err}")
             return
         q, v, tau = (target.copy() for target in self._sim.servo.targets(self._sim.time))
         q[index], v[index], tau[index] = fields

@@ -4,7 +4,10 @@ Finite is not enough. Two finite foot wrenches near the largest double overflow 
 arithmetic to inf, and the feedback turns an inf into NaN (inf - inf). So each sample is held
 to bounds that fit the robot (parameters): the magnitude of a force, a torque, an angular
 velocity and a linear acceleration, the norm of an orientation, the frame it is expressed in,
-and a stamp not ahead of the newest walk target by more than ``lead``. A refused sample is
+and a stamp not ahead of the newest walk target by more than ``lead`` nor behind the sample it
+would replace. An orientation must also follow from the one before within what the largest
+angular velocity turns in between: one component corrupted inside the norm's tolerance tilts
+it by tenths of a radian, a tilt the feedback would fight with all it has. A refused sample is
 counted by sensor and reason (``Rejections``) and never reaches the feedback.
 """
 
@@ -16,6 +19,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+import pinocchio as pin
 
 REASONS = (
     "non_finite",
@@ -26,9 +30,14 @@ REASONS = (
     "angular_velocity",
     "linear_acceleration",
     "future_stamp",
+    "out_of_order",
+    "orientation_jump",
 )
 """Why a sample is refused (the keys of ``Rejections.counts`` beside the sensor)."""
 SENSORS = ("imu", "wrench")
+ORIENTATION_NOISE = 0.01
+"""[rad] An orientation may differ from the one before by this beyond the turn the largest
+angular velocity allows (sensor noise, stamps' jitter)."""
 
 
 class ImplausibleError(ValueError):
@@ -84,6 +93,31 @@ def stamp(value: float, newest_target: float | None, lead: float) -> float:
             "future_stamp", f"stamp {value - newest_target:.3g} s after the newest target"
         )
     return float(value)
+
+
+def after(value: float, previous: float | None) -> float:
+    """A stamp not before ``previous``, the stamp of the sample it would replace."""
+    if previous is not None and value < previous:
+        raise ImplausibleError(
+            "out_of_order", f"stamp {previous - value:.3g} s before the sample it would replace"
+        )
+    return value
+
+
+def orientation_follows(
+    rotation: np.ndarray, at: float, previous: np.ndarray | None, since: float, rate: float,
+    timeout: float,
+) -> None:
+    """``rotation`` (at ``at``) within ``rate`` x elapsed time + ``ORIENTATION_NOISE`` of the
+    ``previous`` one (at ``since``), unless that one is more than ``timeout`` old."""
+    if previous is None or at - since > timeout:
+        return
+    angle = float(np.linalg.norm(pin.log3(previous.T @ rotation)))
+    allowed = rate * (at - since) + ORIENTATION_NOISE
+    if angle > allowed:
+        raise ImplausibleError(
+            "orientation_jump", f"turned {angle:.3g} rad in {at - since:.3g} s"
+        )
 
 
 class Rejections:

@@ -37,7 +37,15 @@ from .ik import IKResult, IKSettings, WholeBodyIK
 from .params import StabilizerParams
 from .resume import Blend, Tasks
 from .robot_model import RobotModel, load_robot, resolve_robot_files
-from .sensor_checks import ImplausibleError, Rejections, SensorLimits, unit_quaternion, vector
+from .sensor_checks import (
+    ImplausibleError,
+    Rejections,
+    SensorLimits,
+    after,
+    orientation_follows,
+    unit_quaternion,
+    vector,
+)
 from .sensor_checks import stamp as checked_stamp
 from .stepping import StepAdjustment
 from .vec3 import cross
@@ -84,6 +92,7 @@ class StabilizerFaultError(RuntimeError):
 @dataclass(frozen=True)
 class _Imu:
     stamp: float
+    rotation: np.ndarray  # measured orientation of imu_frame
     base_rotation: np.ndarray  # measured orientation of the floating base
     angular_velocity: np.ndarray  # world axes
 
@@ -213,17 +222,22 @@ class Stabilizer:
         reason, ``rejections``) if implausible (``sensor_checks``)."""
         limits = self._limits
         try:
-            at = checked_stamp(stamp, self._stamp_prev, limits.lead)
+            last = self._imu if self._usable(self._imu) else None
+            at = after(checked_stamp(stamp, self._stamp_prev, limits.lead),
+                       None if last is None else last.stamp)
             expected = self.params.imu_frame
             if frame != expected:
                 raise ImplausibleError("frame", f"{frame!r} is not imu_frame {expected!r}")
             rot = _rotation(unit_quaternion(orientation_xyzw, limits.quaternion_tolerance))
             omega = rot @ vector(angular_velocity, 3, limits.angular_velocity, "angular_velocity")
             vector(linear_acceleration, 3, limits.linear_acceleration, "linear_acceleration")
+            if last is not None:
+                orientation_follows(rot, at, last.rotation, last.stamp, limits.angular_velocity,
+                                    self.params.sensor_timeout)
         except ImplausibleError as err:
             self.rejections.count("imu", err)
             return False
-        self._imu = _Imu(at, rot @ self._imu_to_base, omega)
+        self._imu = _Imu(at, rot, rot @ self._imu_to_base, omega)
         return True
 
     def set_wrench(self, side: Side, stamp: float, frame: str, force: Any, torque: Any) -> bool:
@@ -233,9 +247,12 @@ class Stabilizer:
         in a frame not attached to that foot."""
         limits = self._limits
         try:
-            at = checked_stamp(stamp, self._stamp_prev, limits.lead)
             if side not in SIDES:
                 raise ImplausibleError("frame", f"no foot {side!r}")
+            last = self._wrench.get(side)
+            last = last if self._usable(last) else None
+            at = after(checked_stamp(stamp, self._stamp_prev, limits.lead),
+                       None if last is None else last.stamp)
             try:
                 fid = self.robot.frame_id(frame)
             except ValueError as err:
@@ -256,6 +273,14 @@ class Stabilizer:
             return False
         self._wrench[side] = sample
         return True
+
+    def _usable(self, sample: _Imu | _Wrench | None) -> bool:
+        """Whether the stored ``sample`` is one a new one must follow on from: not ahead of
+        the newest target (one taken before any target may be)."""
+        newest = self._stamp_prev
+        return sample is not None and (
+            newest is None or sample.stamp - newest <= self._limits.lead
+        )
 
     def _fresh(self, stamp: float, sample_stamp: float) -> bool:
         return -self._limits.lead <= stamp - sample_stamp <= self.params.sensor_timeout

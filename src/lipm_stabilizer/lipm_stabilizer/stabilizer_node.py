@@ -21,7 +21,9 @@ from __future__ import annotations
 
 import time
 from array import array
+from collections.abc import Sequence
 from functools import partial
+from typing import Any
 
 import numpy as np
 import pinocchio as pin
@@ -39,13 +41,15 @@ from lipm_common.diagnostics import ERROR, OK, WARN, diagnostic_array
 from lipm_common.node_main import run
 from lipm_common.ros_params import ParameterBinding, ParameterError
 from lipm_common.sides import SIDES, Side
+from lipm_common.throttle import Throttle
 from lipm_common.tick_stats import TickStats
 from lipm_stabilizer.params import SPECS, StabilizerParams
 from lipm_stabilizer.stabilizer import Stabilizer, StabilizerFaultError
 from lipm_stabilizer.walk_target import Target
-from lipm_stabilizer.wire import JointStateWriter, walk_target
+from lipm_stabilizer.wire import JointStateWriter, imu, walk_target, wrench
 
 NODE_NAME = "stabilizer"
+LOG_PERIOD = 5.0  # [s] between two warnings of one kind
 STANCE_RATE = 10.0  # [Hz] a (re)started walk generator waits for one, nothing faster is needed
 
 
@@ -86,11 +90,34 @@ def take_walk_target(data: bytes) -> tuple[Target, tuple[int, int], str]:
     malformed or not a valid target."""
     if cdr.is_plain_little_endian(data):
         return walk_target(data)
-    try:
-        msg = deserialize_message(data, WalkTarget)
-    except RuntimeError as err:  # rclpy's RMWError: bytes the middleware cannot read
-        raise ValueError(f"not a WalkTarget ({len(data)} bytes): {err}") from None
+    msg = _deserialised(data, WalkTarget)
     return target_from_msg(msg), _stamp(msg.header.stamp), msg.header.frame_id
+
+
+def _deserialised(data: bytes, msg_type: type) -> Any:
+    try:
+        return deserialize_message(data, msg_type)
+    except RuntimeError as err:  # rclpy's RMWError: bytes the middleware cannot read
+        raise ValueError(f"not a {msg_type.__name__} ({len(data)} bytes): {err}") from None
+
+
+def take_imu(data: bytes) -> tuple[float, str, Sequence[float], Sequence[float], Sequence[float]]:
+    """Stamp [s], frame, orientation, angular velocity, linear acceleration of a raw Imu (read
+    directly when plain little-endian CDR, else deserialised); ``ValueError`` if malformed."""
+    if cdr.is_plain_little_endian(data):
+        return imu(data)
+    msg = _deserialised(data, Imu)
+    return (_seconds(msg.header.stamp), msg.header.frame_id, _xyzw(msg.orientation),
+            _xyz(msg.angular_velocity), _xyz(msg.linear_acceleration))
+
+
+def take_wrench(data: bytes) -> tuple[float, str, Sequence[float], Sequence[float]]:
+    """Stamp [s], frame, force, torque of a raw WrenchStamped (as ``take_imu``)."""
+    if cdr.is_plain_little_endian(data):
+        return wrench(data)
+    msg = _deserialised(data, WrenchStamped)
+    w = msg.wrench
+    return _seconds(msg.header.stamp), msg.header.frame_id, _xyz(w.force), _xyz(w.torque)
 
 
 class StabilizerNode(Node):
@@ -117,13 +144,14 @@ class StabilizerNode(Node):
             WalkTarget, "walk_target", self._on_target, QoSProfile(depth=100), raw=True
         )
         sensor_qos = QoSProfile(depth=5)
-        self.create_subscription(Imu, "imu", self._on_imu, sensor_qos)
+        self.create_subscription(Imu, "imu", self._on_imu, sensor_qos, raw=True)
         for side in SIDES:
             self.create_subscription(
                 WrenchStamped, f"{side.label}_foot_wrench", partial(self._on_wrench, side),
-                sensor_qos,
+                sensor_qos, raw=True,
             )
         self._stats = TickStats()
+        self._throttle = Throttle(LOG_PERIOD)
         # output messages reused from tick to tick (see the module docstring)
         self._joints = JointState(name=list(self._core.robot.joint_names))
         self._writer = JointStateWriter(self._joints.name)
@@ -149,28 +177,25 @@ class StabilizerNode(Node):
         names = ", ".join(sorted(changed))
         return f"{names}: stabilizer parameters apply at start-up; restart the node"
 
-    def _on_imu(self, msg: Imu) -> None:
-        if not self._core.set_imu(
-            _seconds(msg.header.stamp),
-            msg.header.frame_id,
-            _xyzw(msg.orientation),
-            _xyz(msg.angular_velocity),
-            _xyz(msg.linear_acceleration),
-        ):
-            self.get_logger().warn(
-                f"rejected an imu message: {self._core.rejections.last}",
-                throttle_duration_sec=5.0,
-            )
+    def _warn(self, key: str, message: str) -> None:
+        """A warning at most every ``LOG_PERIOD`` per key (cheap while throttled)."""
+        if self._throttle.ready(key):
+            self.get_logger().warn(message)
 
-    def _on_wrench(self, side: Side, msg: WrenchStamped) -> None:
-        w = msg.wrench
-        if not self._core.set_wrench(
-            side, _seconds(msg.header.stamp), msg.header.frame_id, _xyz(w.force), _xyz(w.torque)
-        ):
-            self.get_logger().warn(
-                f"rejected a {side.label}_foot_wrench message: {self._core.rejections.last}",
-                throttle_duration_sec=5.0,
-            )
+    def _on_imu(self, data: bytes) -> None:
+        try:
+            if not self._core.set_imu(*take_imu(data)):
+                self._warn("imu", f"rejected an imu message: {self._core.rejections.last}")
+        except ValueError as err:
+            self._warn("imu", f"rejected an imu message: {err}")
+
+    def _on_wrench(self, side: Side, data: bytes) -> None:
+        topic = f"{side.label}_foot_wrench"
+        try:
+            if not self._core.set_wrench(side, *take_wrench(data)):
+                self._warn(topic, f"rejected a {topic} message: {self._core.rejections.last}")
+        except ValueError as err:
+            self._warn(topic, f"rejected a {topic} message: {err}")
 
     def _writer_reads_back(self) -> bool:
         """Whether this middleware reads the raw JointState bytes back as the message meant."""
@@ -199,18 +224,16 @@ class StabilizerNode(Node):
             target, stamp, frame_id = take_walk_target(data)
         except ValueError as err:
             self._rejected_targets += 1
-            self.get_logger().warn(f"rejected a walk_target: {err}", throttle_duration_sec=5.0)
+            self._warn("walk_target", f"rejected a walk_target: {err}")
             return
         try:
             out = self._core.update(target)
         except StabilizerFaultError as err:  # no posture to hold yet: nothing to publish
-            self.get_logger().error(str(err), throttle_duration_sec=2.0)
+            if self._throttle.ready("fault"):
+                self.get_logger().error(str(err))
             return
-        if out.fault:
-            self.get_logger().error(
-                f"tick failed, holding the last good posture: {out.fault}",
-                throttle_duration_sec=2.0,
-            )
+        if out.fault and self._throttle.ready("fault"):
+            self.get_logger().error(f"tick failed, holding the last good posture: {out.fault}")
         base_listened = self._pub_base.get_subscription_count() > 0  # the rest costs only then
         measured_zmp = out.measured_zmp
         if measured_zmp is not None and self._pub_zmp.get_subscription_count() == 0:

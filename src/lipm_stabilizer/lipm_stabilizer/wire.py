@@ -1,9 +1,12 @@
-"""The stabilizer's 200 Hz messages as raw CDR bytes: WalkTarget in, JointState out.
+"""The stabilizer's frequent messages as raw CDR bytes: WalkTarget, Imu and WrenchStamped in,
+JointState out.
 
-Why raw: see ``lipm_common.cdr``; together the two conversions cost the node more than the
-whole-body IK. The WalkTarget layout is ``walk_target.FIELDS`` (read up to base_orientation;
-next_footstep is not used); a JointState is its header, then sequence<string> name and
-sequence<float64> position, velocity, effort.
+Why raw: see ``lipm_common.cdr``; together the two conversions of the 200 Hz path cost the node
+more than the whole-body IK, and a sensor message costs more to convert than to check, which
+is what a sensor flooding the node at 1 kHz costs it. The WalkTarget layout is
+``walk_target.FIELDS`` (read up to base_orientation; next_footstep is not used); the sensors'
+are ``IMU_FIELDS`` and ``WRENCH_FIELDS``; a JointState is its header, then sequence<string>
+name and sequence<float64> position, velocity, effort.
 """
 
 from __future__ import annotations
@@ -38,6 +41,63 @@ _NAMES = [name for name, _, _ in _LAYOUT]
 _SUPPORT = sum(count for _, count, _ in _LAYOUT[: _NAMES.index("support")])
 _VALUES = sum(count for _, count, _ in _LAYOUT[: _NAMES.index("com")])
 """Where support and the target's numbers start in what ``cdr.read_fixed`` returns."""
+
+
+IMU_FIELDS: tuple[tuple[str, str], ...] = (
+    ("header", "std_msgs/Header"),
+    ("orientation", "geometry_msgs/Quaternion"),
+    ("orientation_covariance", "double[9]"),
+    ("angular_velocity", "geometry_msgs/Vector3"),
+    ("angular_velocity_covariance", "double[9]"),
+    ("linear_acceleration", "geometry_msgs/Vector3"),
+    ("linear_acceleration_covariance", "double[9]"),
+)
+"""sensor_msgs/Imu's fields in order, as ``Imu.get_fields_and_field_types()``."""
+WRENCH_FIELDS: tuple[tuple[str, str], ...] = (
+    ("header", "std_msgs/Header"),
+    ("wrench", "geometry_msgs/Wrench"),  # force, then torque: two Vector3
+)
+"""geometry_msgs/WrenchStamped's fields in order."""
+_DOUBLES = {**FLOATS, "double[9]": 9, "geometry_msgs/Wrench": 6}
+
+
+def _doubles(fields: tuple[tuple[str, str], ...]) -> tuple[tuple[cdr.Run, ...], list[slice]]:
+    """The runs after the header of a message of float64 fields only, and each field's slice
+    of the values read."""
+    counts = [_DOUBLES[kind] for _, kind in fields[1:]]
+    starts = [sum(counts[:i]) for i in range(len(counts))]
+    return cdr.fixed_fields([f"{n}d" for n in counts]), [
+        slice(a, a + n) for a, n in zip(starts, counts, strict=True)
+    ]
+
+
+_IMU_RUNS, _IMU_SLICES = _doubles(IMU_FIELDS)
+_WRENCH_RUNS, (_WRENCH,) = _doubles(WRENCH_FIELDS)
+
+
+def _sensor(data: bytes, runs: tuple[cdr.Run, ...]) -> tuple[float, str, list[float]]:
+    try:
+        (sec, nanosec), frame_id, end = cdr.read_header(data)
+        values = cdr.read_fixed(data, end, runs)
+    except (struct.error, UnicodeDecodeError):
+        raise ValueError(f"a sensor message of {len(data)} bytes is truncated") from None
+    return sec + nanosec * 1e-9, frame_id, values  # type: ignore[return-value]
+
+
+def imu(data: bytes) -> tuple[float, str, list[float], list[float], list[float]]:
+    """Stamp [s], frame, orientation (x, y, z, w), angular velocity and linear acceleration of
+    a plain little-endian CDR Imu; ``ValueError`` if truncated."""
+    stamp, frame_id, values = _sensor(data, _IMU_RUNS)
+    orientation, _, rate, _, acceleration, _ = (values[s] for s in _IMU_SLICES)
+    return stamp, frame_id, orientation, rate, acceleration
+
+
+def wrench(data: bytes) -> tuple[float, str, list[float], list[float]]:
+    """Stamp [s], frame, force and torque of a plain little-endian CDR WrenchStamped;
+    ``ValueError`` if truncated."""
+    stamp, frame_id, values = _sensor(data, _WRENCH_RUNS)
+    both = values[_WRENCH]
+    return stamp, frame_id, both[:3], both[3:]
 
 
 def walk_target(data: bytes) -> tuple[Target, tuple[int, int], str]:

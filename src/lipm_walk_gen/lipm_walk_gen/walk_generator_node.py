@@ -36,6 +36,7 @@ from lipm_common.ros_params import ParameterBinding
 from lipm_common.sides import SIDES, Side
 from lipm_common.step_command import STOP
 from lipm_common.step_command import StepCommand as CoreCommand
+from lipm_common.throttle import Throttle
 from lipm_common.tick_stats import TickStats
 from lipm_walk_gen.generator import WalkGenerator
 from lipm_walk_gen.markers import footstep_markers, support_markers
@@ -80,6 +81,7 @@ class WalkGeneratorNode(Node):
             )
 
         self._stats = TickStats()
+        self._throttle = Throttle(2.0)  # [s] between two warnings of one kind
         self._start: Time = self.get_clock().now()
         self._k = -1  # last published sample
         self._last_command: Time | None = None
@@ -117,10 +119,8 @@ class WalkGeneratorNode(Node):
     def _command(self, walk: bool, stride_x: float, stride_y: float, turn: float) -> None:
         accepted = self._gen.set_command(CoreCommand(walk, stride_x, stride_y, turn))
         if not accepted:
-            self.get_logger().warn(
-                "rejected a non-finite command; the previous one stays",
-                throttle_duration_sec=2.0,
-            )
+            if self._throttle.ready("command"):
+                self.get_logger().warn("rejected a non-finite command; the previous one stays")
             return
         self._last_command = self.get_clock().now()
         if self._timed_out and walk:
@@ -152,10 +152,10 @@ class WalkGeneratorNode(Node):
         frame_id = self._binding.params.frame_id
         stance = stance_of(msg, frame_id)
         if stance is None:
-            self.get_logger().warn(
-                f"ignored a stance that is not two finite soles in '{frame_id}'",
-                throttle_duration_sec=2.0,
-            )
+            if self._throttle.ready("stance"):
+                self.get_logger().warn(
+                    f"ignored a stance that is not two finite soles in '{frame_id}'"
+                )
             return
         self._begin(stance)
 
