@@ -1,12 +1,21 @@
 """Reliability suite: the walk graph under hostile input, crashes, gaps, floods and a long run.
 
-Run: python bench/reliability.py [--seconds S] [--domain N] [scenario ...]
+Run: python bench/reliability.py [--seconds S] [--runs N] [--joiners-shm | --shm]
+         [--domain N] [scenario ...]
 
 Scenarios (default: all, in this order): garbage-sensors, restart-walk-generator,
-restart-stabilizer, target-gap, floods, param-fuzz, soak. ``--seconds`` (default 60) is the
-length of garbage-sensors, floods, param-fuzz and soak; the restarts and the gaps have their
-own short timelines. Named ``reliability.py``, not ``bench_*.py``: it runs for minutes, so
-``make bench`` leaves it out.
+restart-stabilizer, target-gap, floods, param-fuzz, soak, join-stall. ``--seconds`` (default
+60) is the length of garbage-sensors, floods, param-fuzz and soak; the restarts and the gaps
+have their own short timelines; join-stall is ``--runs`` (default 10) runs of half a minute.
+Named ``reliability.py``, not ``bench_*.py``: it runs for minutes, so ``make bench`` leaves it
+out.
+
+join-stall is the 333 ms stall of Fast DDS's shared-memory transport (``lipm_bringup.dds``):
+a new walk graph per run, a plain sleeper process as the machine-freeze reference, and a new
+ROS process joining the domain every 3 s. The joiners get the graph's environment;
+``--joiners-shm`` gives them LOCALHOST without the profile (a tool started from a default
+shell), ``--shm`` gives that to every process, this one too (the configuration before the UDP
+profile, where the stall shows).
 
 Each scenario starts its own processes (the installed walk_generator and stabilizer with their
 installed config files; teleop for the floods) in one ROS domain (the benchmarks' 200..229
@@ -28,7 +37,9 @@ import argparse
 import math
 import os
 import random
+import shutil
 import signal
+import subprocess
 import sys
 import tempfile
 import time
@@ -47,6 +58,8 @@ from lipm_msgs.msg import StepCommand, WalkTarget
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import Imu, JointState, Joy
 from std_msgs.msg import Header
+
+from lipm_bringup.dds import PROFILE_VARIABLE
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _bench_common import REPO, emit_summary, isolated_ros_env, machine_note
@@ -1035,6 +1048,151 @@ def soak(ros: RosProbe, nodes: NodeProcesses, seconds: float = 60.0, on: float =
                       alive(*walk.processes()))
 
 
+# ---- join stall -----------------------------------------------------------------------------
+JOIN_STALL = "join-stall"
+STALL_GAP = 0.02  # [s] a joint_states gap a 200 Hz consumer notices: four periods missing
+JOINER = Path(__file__).with_name("_stall_joiner.py")
+SLEEPER = Path(__file__).with_name("_stall_sleeper.py")
+
+
+def shm_env(env: dict[str, str]) -> dict[str, str]:
+    """``env`` as a default shell has it: range LOCALHOST and no profile, under which
+    rmw_fastrtps installs Fast DDS's shared-memory transport."""
+    shm = {k: v for k, v in env.items() if k != PROFILE_VARIABLE}
+    shm["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+    return shm
+
+
+def transport(env: dict[str, str]) -> str:
+    """Discovery range and Fast DDS profile of ``env``: which transports its processes get."""
+    profile = Path(env[PROFILE_VARIABLE]).name if env.get(PROFILE_VARIABLE) else "no profile"
+    return f"{env.get('ROS_AUTOMATIC_DISCOVERY_RANGE', 'no range')} + {profile}"
+
+
+def spawn(nodes: NodeProcesses, name: str, argv: list[str], env: dict[str, str]) -> NodeProcess:
+    """``argv`` in a session of its own, logged and stopped (its group) with the nodes."""
+    log_path = nodes.log_dir / f"{name}-{len(nodes.started)}.log"
+    with log_path.open("wb") as log:
+        popen = subprocess.Popen(argv, env=env, stdout=log, stderr=subprocess.STDOUT,
+                                 start_new_session=True)
+    proc = NodeProcess(argv, popen, log_path)
+    nodes.started.append(proc)
+    return proc
+
+
+def joiner(j: int, env: dict[str, str]) -> tuple[str, list[str]]:
+    """Kind and command line of the j-th joining process: an rclpy node subscribing
+    joint_states for 2 s, every other one ``ros2 topic list`` (the tool a user starts, if the
+    CLI is there)."""
+    ros2 = shutil.which("ros2", path=env.get("PATH"))
+    if j % 2 and ros2:
+        return "ros2 topic list", [ros2, "topic", "list", "--no-daemon"]
+    return "rclpy node", [sys.executable, str(JOINER), "2.0"]
+
+
+@dataclass(frozen=True)
+class StallRun:
+    """One run's figures over its window, from the first join to the tail after the last."""
+
+    joints: JointCheck  # longest_silence: arrivals here; largest_stamp_gap: the graph's output
+    gaps_over: int  # arrival gaps > STALL_GAP
+    after_join: float  # [s] from the latest join to the longest arrival gap
+    join_kind: str  # of that join
+    sleeper: float  # [s] the sleeper's longest wake-up gap
+    alive: bool
+
+    def line(self) -> str:
+        j = self.joints
+        return (f"joint_states longest gap {j.longest_silence * 1e3:6.1f} ms "
+                f"({self.after_join:.2f} s after a {self.join_kind} join), stamps "
+                f"{j.largest_stamp_gap * 1e3:6.1f} ms, {self.gaps_over} gaps > "
+                f"{STALL_GAP * 1e3:.0f} ms, {j.messages} msgs; sleeper "
+                f"{self.sleeper * 1e3:6.1f} ms; nodes alive {self.alive}")
+
+
+def join_stall_run(ros: RosProbe, nodes: NodeProcesses, joiners_env: dict[str, str], *,
+                   joins: int = 8, every: float = 3.0, tail: float = 3.0,
+                   lead: float = 1.0) -> StallRun:
+    """The walk, then a ROS process joining every ``every`` s from ``lead`` s on (the sleeper
+    is up by then); measured until ``tail`` s after the last join, the stall coming 0.3-3 s
+    after one."""
+    walk = start_walk(ros, nodes)
+    start = time.monotonic() + lead
+    end = start + (joins - 1) * every + tail
+    sleeper = spawn(nodes, "sleeper", [sys.executable, str(SLEEPER), f"{start:.6f}",
+                                       f"{end:.6f}"], nodes.env)
+    joined: list[tuple[float, str]] = []
+    for j in range(joins):
+        ros.spin_for(start + j * every - time.monotonic())
+        kind, argv = joiner(j, joiners_env)
+        joined.append((time.monotonic(), kind))
+        spawn(nodes, f"join{j}", argv, joiners_env)
+    ros.spin_for(end - time.monotonic())
+    require(sleeper.wait(5.0) == 0, "the sleeper did not finish", sleeper)
+    series = JointSeries.of(walk.joints).arrived(joined[0][0], end)
+    require(len(series.arrival) > 1, "no joint_states during the joins", *walk.processes())
+    gaps = np.diff(series.arrival)
+    i = int(np.argmax(gaps))
+    at, kind = max((t, k) for t, k in joined if t <= series.arrival[i + 1])  # the gap's end
+    return StallRun(check_joints(series), int(np.count_nonzero(gaps > STALL_GAP)),
+                    series.arrival[i] - at, kind, float(sleeper.output()),
+                    alive(*walk.processes()))
+
+
+@dataclass(frozen=True)
+class JoinStallResult:
+    runs: tuple[StallRun, ...]
+
+    def worst(self, figure: Callable[[StallRun], float]) -> float:
+        return max(figure(r) for r in self.runs)
+
+    def counts(self) -> tuple[int, int]:
+        """Runs with the longest gap under STALL_GAP; runs whose sleeper saw more."""
+        return (sum(r.joints.longest_silence < STALL_GAP for r in self.runs),
+                sum(r.sleeper > STALL_GAP for r in self.runs))
+
+    def lines(self) -> list[str]:
+        n, ms = len(self.runs), f"{STALL_GAP * 1e3:.0f} ms"
+        under, frozen = self.counts()
+        worst = max(self.runs, key=lambda r: r.joints.longest_silence)
+        stamps = self.worst(lambda r: r.joints.largest_stamp_gap)
+        return [
+            f"join stall, {n} runs; the worst: {worst.line()}",
+            f"  worst of the runs  stamp gap {stamps * 1e3:.1f} ms, "
+            f"{self.worst(lambda r: r.gaps_over):.0f} gaps > {ms}, sleeper "
+            f"{self.worst(lambda r: r.sleeper) * 1e3:.1f} ms",
+            f"  runs with the longest gap < {ms}: {under}/{n}; runs where the sleeper saw > {ms}: "
+            f"{frozen}/{n}",
+        ]
+
+    def items(self) -> dict[str, str]:
+        n = len(self.runs)
+        under, frozen = self.counts()
+        return {
+            "join-stall longest gap":
+                f"{self.worst(lambda r: r.joints.longest_silence) * 1e3:.0f} ms",
+            "join-stall runs under 20 ms": f"{under}/{n}",
+            "join-stall runs sleeper over 20 ms": f"{frozen}/{n}",
+        }
+
+
+def join_stall(nodes: NodeProcesses, joiners_env: dict[str, str], runs: int) -> JoinStallResult:
+    """``runs`` runs of ``join_stall_run``, each with a probe and a graph of its own (the
+    stall comes while participants are new to each other); each run's line printed as it
+    ends, the runs taking minutes."""
+    print(f"join stall: {runs} runs; graph and this receiver {transport(nodes.env)}, joiners "
+          f"{transport(joiners_env)}", flush=True)
+    done: list[StallRun] = []
+    for i in range(runs):
+        try:
+            with probe() as ros:
+                done.append(join_stall_run(ros, nodes, joiners_env))
+        finally:
+            nodes.stop_all()
+        print(f"  run {i + 1:2d}  {done[-1].line()}", flush=True)
+    return JoinStallResult(tuple(done))
+
+
 SCENARIOS: dict[str, Callable[[RosProbe, NodeProcesses, float], Result]] = {
     "garbage-sensors": garbage_sensors,
     "restart-walk-generator": lambda ros, nodes, _s: restart(ros, nodes, "walk_generator"),
@@ -1067,27 +1225,43 @@ def probe() -> Iterator[RosProbe]:
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("scenarios", nargs="*", metavar="scenario", help=", ".join(SCENARIOS))
+    names = (*SCENARIOS, JOIN_STALL)
+    parser.add_argument("scenarios", nargs="*", metavar="scenario", help=", ".join(names))
     parser.add_argument("--seconds", type=float, default=60.0)
+    parser.add_argument("--runs", type=int, default=10, help="runs of join-stall")
+    shm = parser.add_mutually_exclusive_group()
+    shm.add_argument("--joiners-shm", action="store_true",
+                     help="join-stall's joiners (only) with LOCALHOST and no profile")
+    shm.add_argument("--shm", action="store_true",
+                     help="every process with LOCALHOST and no profile (shared memory)")
     parser.add_argument("--domain", type=int, help="ROS_DOMAIN_ID (default: from the PID)")
     args = parser.parse_args()
-    unknown = sorted(set(args.scenarios) - set(SCENARIOS))
+    unknown = sorted(set(args.scenarios) - set(names))
     if unknown:
-        parser.error(f"unknown scenario {', '.join(unknown)}; known: {', '.join(SCENARIOS)}")
+        parser.error(f"unknown scenario {', '.join(unknown)}; known: {', '.join(names)}")
     env = isolated_ros_env()
     if args.domain is not None:
         env["ROS_DOMAIN_ID"] = str(args.domain)
-    os.environ.update(env)  # this process's own node joins the same domain
-    print(f"reliability suite, ROS domain {env['ROS_DOMAIN_ID']}; {machine_note()}", flush=True)
+    if args.shm:
+        env = shm_env(env)
+        os.environ.pop(PROFILE_VARIABLE, None)
+    os.environ.update(env)  # this process's own node joins the same domain, the same way
+    joiners_env = shm_env(env) if args.joiners_shm else env
+    print(f"reliability suite, ROS domain {env['ROS_DOMAIN_ID']}, {transport(env)}; "
+          f"{machine_note()}", flush=True)
     items: dict[str, str] = {}
     failed = 0
-    for name in args.scenarios or list(SCENARIOS):
+    for name in args.scenarios or names:
         log_dir = Path(tempfile.mkdtemp(prefix=f"reliability_{name}_"))
         nodes = NodeProcesses(env=env, log_dir=log_dir)
         began = time.monotonic()
+        result: Result
         try:
-            with probe() as ros:
-                result = SCENARIOS[name](ros, nodes, args.seconds)
+            if name == JOIN_STALL:
+                result = join_stall(nodes, joiners_env, args.runs)
+            else:
+                with probe() as ros:
+                    result = SCENARIOS[name](ros, nodes, args.seconds)
         except RuntimeError as err:
             failed += 1
             print(f"{name}: FAILED to run: {err}\n  logs in {log_dir}", flush=True)
