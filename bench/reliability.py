@@ -34,6 +34,7 @@ on short runs of the same scenario code, imported from here.
 from __future__ import annotations
 
 import argparse
+import gc
 import math
 import os
 import random
@@ -43,8 +44,7 @@ import subprocess
 import sys
 import tempfile
 import time
-from collections.abc import Callable, Iterator, Sequence
-from contextlib import contextmanager
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -65,7 +65,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _bench_common import REPO, emit_summary, isolated_ros_env, machine_note
 
 sys.path.insert(0, str(REPO / "tests"))
-from ros_harness import INSTALL, NodeProcess, NodeProcesses, Received, RosProbe
+from ros_harness import INSTALL, NodeProcess, NodeProcesses, Received, RosProbe, probe
 
 RATE = 200.0  # [Hz] the pattern clock
 PERIOD_NS = round(1e9 / RATE)
@@ -1122,12 +1122,17 @@ def join_stall_run(ros: RosProbe, nodes: NodeProcesses, joiners_env: dict[str, s
     sleeper = spawn(nodes, "sleeper", [sys.executable, str(SLEEPER), f"{start:.6f}",
                                        f"{end:.6f}"], nodes.env)
     joined: list[tuple[float, str]] = []
-    for j in range(joins):
-        ros.spin_for(start + j * every - time.monotonic())
-        kind, argv = joiner(j, joiners_env)
-        joined.append((time.monotonic(), kind))
-        spawn(nodes, f"join{j}", argv, joiners_env)
-    ros.spin_for(end - time.monotonic())
+    gc.collect()
+    gc.disable()  # this receiver's full collections (30-180 ms with the messages it keeps)
+    try:  # would be measured as joint_states gaps
+        for j in range(joins):
+            ros.spin_for(start + j * every - time.monotonic())
+            kind, argv = joiner(j, joiners_env)
+            joined.append((time.monotonic(), kind))
+            spawn(nodes, f"join{j}", argv, joiners_env)
+        ros.spin_for(end - time.monotonic())
+    finally:
+        gc.enable()
     require(sleeper.wait(5.0) == 0, "the sleeper did not finish", sleeper)
     series = JointSeries.of(walk.joints).arrived(joined[0][0], end)
     require(len(series.arrival) > 1, "no joint_states during the joins", *walk.processes())
@@ -1185,7 +1190,7 @@ def join_stall(nodes: NodeProcesses, joiners_env: dict[str, str], runs: int) -> 
     done: list[StallRun] = []
     for i in range(runs):
         try:
-            with probe() as ros:
+            with probe("reliability_probe") as ros:
                 done.append(join_stall_run(ros, nodes, joiners_env))
         finally:
             nodes.stop_all()
@@ -1202,25 +1207,6 @@ SCENARIOS: dict[str, Callable[[RosProbe, NodeProcesses, float], Result]] = {
     "param-fuzz": param_fuzz,
     "soak": soak,
 }
-
-
-@contextmanager
-def probe() -> Iterator[RosProbe]:
-    """This process's node in its own rclpy context, as tests/conftest.py's ``ros`` fixture."""
-    import rclpy
-    from rclpy.executors import SingleThreadedExecutor
-
-    context = rclpy.Context()
-    rclpy.init(context=context)
-    node = rclpy.create_node("reliability_probe", context=context)
-    executor = SingleThreadedExecutor(context=context)
-    executor.add_node(node)
-    try:
-        yield RosProbe(node, executor)
-    finally:
-        executor.shutdown()
-        node.destroy_node()
-        rclpy.try_shutdown(context=context)
 
 
 def main() -> int:
@@ -1260,7 +1246,7 @@ def main() -> int:
             if name == JOIN_STALL:
                 result = join_stall(nodes, joiners_env, args.runs)
             else:
-                with probe() as ros:
+                with probe("reliability_probe") as ros:
                     result = SCENARIOS[name](ros, nodes, args.seconds)
         except RuntimeError as err:
             failed += 1

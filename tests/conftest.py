@@ -71,22 +71,10 @@ def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
 @pytest.fixture
 def ros() -> Iterator[object]:
     """The test's own node, in the test run's domain (``ros_harness.RosProbe``)."""
-    import rclpy
-    from rclpy.executors import SingleThreadedExecutor
+    from ros_harness import probe
 
-    from ros_harness import RosProbe
-
-    context = rclpy.Context()
-    rclpy.init(context=context)
-    node = rclpy.create_node(f"test_probe_{uuid.uuid4().hex[:8]}", context=context)
-    executor = SingleThreadedExecutor(context=context)
-    executor.add_node(node)
-    try:
-        yield RosProbe(node, executor)
-    finally:
-        executor.shutdown()
-        node.destroy_node()
-        rclpy.try_shutdown(context=context)
+    with probe(f"test_probe_{uuid.uuid4().hex[:8]}") as ros:
+        yield ros
 
 
 @pytest.fixture

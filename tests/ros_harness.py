@@ -12,7 +12,8 @@ import os
 import signal
 import subprocess
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -148,3 +149,21 @@ class RosProbe:
 
     def publisher(self, msg_type: Any, topic: str, depth: int = 10) -> Any:
         return self.node.create_publisher(msg_type, topic, QoSProfile(depth=depth))
+
+
+@contextmanager
+def probe(name: str) -> Iterator[RosProbe]:
+    """A node ``name`` in an rclpy context of its own, spun by its own executor."""
+    import rclpy
+
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    node = rclpy.create_node(name, context=context)
+    executor = SingleThreadedExecutor(context=context)
+    executor.add_node(node)
+    try:
+        yield RosProbe(node, executor)
+    finally:
+        executor.shutdown()
+        node.destroy_node()
+        rclpy.try_shutdown(context=context)

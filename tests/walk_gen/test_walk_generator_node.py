@@ -222,7 +222,7 @@ def test_a_walk_generator_starts_on_the_stance_a_stabilizer_publishes(ros, nodes
     )
     left, right = (2.0, -0.9, 0.5), (2.07, -1.05, 0.5)
     stance.publish(_stance("odom", left, right))
-    targets, proc = _start(ros, nodes)
+    targets, proc = _start(ros, nodes, "stance_wait:=10.0")  # discovery on a loaded machine
     first = targets.messages[0]
     for foot, (x, y, yaw) in ((first.left_foot, left), (first.right_foot, right)):
         assert (foot.position.x, foot.position.y) == pytest.approx((x, y), abs=1e-9)

@@ -22,4 +22,4 @@ walk_generator:
     gravity: 9.81
     min_foot_separation: 0.02
     weight_shift_time: 0.8
-    stance_wait: 1.0
+    stance_wait: 3.0

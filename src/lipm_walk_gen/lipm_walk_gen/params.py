@@ -61,9 +61,10 @@ SPECS: tuple[ParamSpec, ...] = (
         "or 3 times this, the first that keeps the ZMP inside the feet", 0.2, 5.0,
     ),
     ParamSpec(
-        "stance_wait", 1.0,
+        "stance_wait", 3.0,
         "At start-up, wait this long for the soles on `stance` (a stabilizer already running) "
-        "and start the pattern on them; none: at the origin (0 = do not wait) [s]", 0.0, 30.0,
+        "and start the pattern on them; none: at the origin (0 = do not wait). DDS discovery "
+        "can take seconds [s]", 0.0, 30.0,
         read_only=True,
     ),
 )
