@@ -78,3 +78,23 @@ def test_a_100_ms_target_gap_keeps_the_joints_bounded_and_efforts_unclipped(ros,
     assert result.alive
     assert_bounded(result.steady)
     assert_bounded(result.around[0])
+
+
+def test_command_floods_leave_every_output_finite_and_in_range(ros, nodes):
+    """Garbage step_command, cmd_vel and joy at 1 kHz: the walk's outputs stay finite and
+    inside the joint limits, teleop's commands in range (efforts may clip when the walk
+    generator falls behind the flood: reported by the suite, not asserted)."""
+    result = rel.floods(ros, nodes, seconds=4.0)
+    assert result.alive
+    assert result.joints.messages > 0 and result.targets > 0
+    assert result.joints.non_finite == 0 and result.joints.outside_limits == 0
+    assert result.joints.step_ratio <= STEP_TOLERANCE, result.joints.line()
+    assert result.targets_non_finite == 0 and result.teleop_out_of_range == 0
+
+
+def test_parameter_fuzz_is_answered_and_leaves_the_walk_bounded(ros, nodes):
+    result = rel.param_fuzz(ros, nodes, seconds=4.0)
+    assert result.alive
+    assert sum(result.refused.values()) > 0 and not any(result.unanswered.values())
+    assert result.accepted["stabilizer"] == 0  # its parameters apply at start-up only
+    assert_bounded(result.joints)
