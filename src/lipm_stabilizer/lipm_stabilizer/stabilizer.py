@@ -77,7 +77,7 @@ class Output:
     base_orientation: np.ndarray  # x, y, z, w
     measured_zmp: np.ndarray | None
     diagnostics: dict[str, Any]
-    fault: str = ""  # why this tick held the last good posture ("" when it did not)
+    fault: str = ""  # why this tick failed and coasted or held the posture ("" when it did not)
 
 
 STAMP_RESOLUTION = 1e-6

@@ -3,7 +3,8 @@
 Only converts: the feedback laws, the inverse kinematics and the feed-forward torques are
 `lipm_stabilizer.stabilizer`. Sensor messages (imu, left/right_foot_wrench) are optional; the
 core rejects implausible or mis-framed ones and fades its feedback out when they stop. A tick
-the core could not compute publishes the last good posture at rest and reports ERROR.
+the core could not compute publishes the last good posture, coasted on or held, and reports
+ERROR.
 
 `stance` (geometry_msgs/PoseArray: the two soles of the last output, left then right) is
 published at ``STANCE_RATE`` with transient-local durability, so that a walk generator that
