@@ -20,6 +20,7 @@ from stabilizer_walks import (
 
 from lipm_common.sides import Side, Support
 from lipm_stabilizer.feedforward import FeedForward, left_share
+from lipm_stabilizer.frames import base_pose
 from lipm_stabilizer.params import SPECS, StabilizerParams
 from lipm_stabilizer.stabilizer import Output, Stabilizer
 from lipm_stabilizer.stepping import StepAdjustment, capture_point_error
@@ -542,3 +543,22 @@ def test_stabilizer_moves_the_swing_sole_out_and_the_walk_with_it() -> None:
             assert offset[1] >= 0.0 and np.linalg.norm(offset) <= stab.params.step_adjust_limit
             seen = seen or offset[1] > 0.01
     assert seen
+
+
+# ---- odometry -------------------------------------------------------------------------------
+def test_base_velocity_is_the_base_motion_since_the_last_output() -> None:
+    """The odometry twist (base frame) integrates the published base poses: exp6(v dt) takes
+    each base pose to the next, and its linear part, turned into odom, is the finite
+    difference of the positions to second order in dt."""
+    targets, outputs, _ = walk_run("paper")
+    worst_twist = worst_position = 0.0
+    for prev, cur, t0, t1 in zip(outputs, outputs[1:], targets, targets[1:], strict=False):
+        dt = t1.stamp - t0.stamp
+        m0, m1 = (base_pose(o.base_position, o.base_orientation) for o in (prev, cur))
+        moved = m0 * pin.exp6(pin.Motion(cur.base_velocity * dt))
+        worst_twist = max(worst_twist, np.abs(pin.log6(moved.actInv(m1)).vector).max())
+        world = m0.rotation @ cur.base_velocity[:3]
+        finite = (cur.base_position - prev.base_position) / dt
+        worst_position = max(worst_position, np.abs(world - finite).max())
+    assert worst_twist < 1e-12
+    assert 0.0 < worst_position < 2e-3  # m/s: the base does move, and turns and lurches

@@ -74,6 +74,8 @@ def _coerce(spec: ParamSpec, value: Any) -> Value:
         if not isinstance(value, str):
             raise ValueError(f"{spec.name} must be a string (got {value!r})")
         return value
+    if value is None:  # a YAML [] reaches rclpy as a parameter of no type: the empty list
+        return []
     if not isinstance(value, (list, tuple)):
         raise ValueError(f"{spec.name} must be a list (got {value!r})")
     return list(value)

@@ -43,3 +43,10 @@ stabilizer:
     ik_base_orientation_weight: 0.1  # base orientation task weight (soles: 1)
     base_linear_velocity_limit: 2.0  # bound on the floating base's speed between ticks, per axis [m/s]
     base_angular_velocity_limit: 4.0  # bound on the floating base's angular speed between ticks, per axis [rad/s]
+    command_interface: joint_states  # output of the joint command: joint_states (JointState), joint_trajectory (JointTrajectory for joint_trajectory_controller) or forward_command (Float64MultiArray on commands for forward_command_controller)
+    forward_command_interface: position  # what forward_command sends: the joints' positions or their efforts (the controller's interface_name)
+    joints: []  # joint_trajectory / forward_command joints, in the controller's order ([] = every actuated joint, in the model's order); a name the model lacks stops the node
+    trajectory_time_from_start: 0.01  # time_from_start of the JointTrajectory's point after its stamp, the target's [s] (joint_trajectory_controller refuses a trajectory that ends in the past)
+    publish_tf: true  # publish odom -> base_frame (and base_footprint) on /tf from the commanded base pose (false where a state estimator publishes it)
+    base_frame: base_link  # child frame of the base pose on /tf and odom: the model's root link (REP-120)
+    footprint_frame: base_footprint  # REP-120 frame on the floor under base_frame, its yaw, published as base_frame's child ('' = none)

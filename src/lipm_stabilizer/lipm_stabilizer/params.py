@@ -30,6 +30,66 @@ FOOT_FRAME_SPECS: tuple[ParamSpec, ...] = (
     ),
 )
 
+COMMAND_INTERFACES = ("joint_states", "joint_trajectory", "forward_command")
+"""What carries the joint command (``lipm_stabilizer.commands``): a JointState on joint_states,
+a one-point JointTrajectory for ros2_control's joint_trajectory_controller, or a
+Float64MultiArray for its forward_command_controller."""
+
+OUTPUT_SPECS: tuple[ParamSpec, ...] = (
+    ParamSpec(
+        "command_interface",
+        "joint_states",
+        "output of the joint command: joint_states (JointState), joint_trajectory "
+        "(JointTrajectory for joint_trajectory_controller) or forward_command "
+        "(Float64MultiArray on commands for forward_command_controller)",
+        choices=COMMAND_INTERFACES,
+        read_only=True,
+    ),
+    ParamSpec(
+        "forward_command_interface",
+        "position",
+        "what forward_command sends: the joints' positions or their efforts (the controller's "
+        "interface_name)",
+        choices=("position", "effort"),
+        read_only=True,
+    ),
+    ParamSpec(
+        "joints",
+        [],
+        "joint_trajectory / forward_command joints, in the controller's order ([] = every "
+        "actuated joint, in the model's order); a name the model lacks stops the node",
+        read_only=True,
+    ),
+    ParamSpec(
+        "trajectory_time_from_start",
+        0.01,
+        "time_from_start of the JointTrajectory's point after its stamp, the target's [s] "
+        "(joint_trajectory_controller refuses a trajectory that ends in the past)",
+        low=0.0,
+        high=1.0,
+    ),
+    ParamSpec(
+        "publish_tf",
+        True,
+        "publish odom -> base_frame (and base_footprint) on /tf from the commanded base pose "
+        "(false where a state estimator publishes it)",
+        read_only=True,
+    ),
+    ParamSpec(
+        "base_frame",
+        "base_link",
+        "child frame of the base pose on /tf and odom: the model's root link (REP-120)",
+        read_only=True,
+    ),
+    ParamSpec(
+        "footprint_frame",
+        "base_footprint",
+        "REP-120 frame on the floor under base_frame, its yaw, published as base_frame's "
+        "child ('' = none)",
+        read_only=True,
+    ),
+)
+
 SPECS: tuple[ParamSpec, ...] = (
     ROBOT_SPEC,
     ParamSpec("urdf_path", "", "URDF file of another biped (overrides robot)", read_only=True),
@@ -292,7 +352,10 @@ SPECS: tuple[ParamSpec, ...] = (
         high=100.0,
         low_open=True,
     ),
+    *OUTPUT_SPECS,
 )
+
+
 
 
 def check_robot_choice(v: Mapping[str, Any]) -> None:
@@ -352,6 +415,13 @@ class StabilizerParams:
     ik_base_orientation_weight: float
     base_linear_velocity_limit: float
     base_angular_velocity_limit: float
+    command_interface: str
+    forward_command_interface: str
+    joints: list[str]
+    trajectory_time_from_start: float
+    publish_tf: bool
+    base_frame: str
+    footprint_frame: str
 
     @property
     def dt(self) -> float:
@@ -385,6 +455,10 @@ class StabilizerParams:
                 "step_adjust_frequency too high for the rate (2 frequency / rate must stay "
                 "below 0.5)"
             )
+        if not all(isinstance(name, str) for name in p.joints):
+            raise ValueError(f"joints must be a list of joint names (got {p.joints!r})")
+        if p.base_frame in ("", p.footprint_frame):
+            raise ValueError("base_frame must be a frame name other than footprint_frame")
         if p.inclination_time_constant < p.dt:
             raise ValueError("inclination_time_constant must be at least one tick (1/rate)")
         return p

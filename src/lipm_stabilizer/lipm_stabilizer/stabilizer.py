@@ -33,6 +33,7 @@ from lipm_common.sides import SIDES, Side, Support
 
 from .feedback import InclinationControl, WorldWrench, ZmpFeedback, tilt_of, zmp_from_wrenches
 from .feedforward import FeedForward, FeedForwardResult, load_shares
+from .frames import heading
 from .ik import IKResult, IKSettings, WholeBodyIK
 from .params import StabilizerParams
 from .resume import Blend, Tasks
@@ -61,12 +62,6 @@ _CONTACT = {s: tuple(float(s.carries(side)) for side in SIDES) for s in Support}
 """Whether each foot (left, right) is on the ground in each support phase."""
 
 
-def _heading(quat_xyzw: np.ndarray) -> float:
-    """Yaw of the x axis of a unit quaternion x, y, z, w, projected on the ground."""
-    x, y, z, w = quat_xyzw.tolist()
-    return math.atan2(2.0 * (x * y + z * w), 1.0 - 2.0 * (y * y + z * z))
-
-
 @dataclass(frozen=True)
 class Output:
     joint_names: list[str]  # every actuated joint, URDF names
@@ -75,6 +70,7 @@ class Output:
     tau: np.ndarray  # feed-forward effort, clipped to the URDF limits
     base_position: np.ndarray
     base_orientation: np.ndarray  # x, y, z, w
+    base_velocity: np.ndarray  # linear, angular [m/s, rad/s], base frame: since the last output
     measured_zmp: np.ndarray | None
     diagnostics: dict[str, Any]
     fault: str = ""  # why this tick failed and coasted or held the posture ("" when it did not)
@@ -333,7 +329,7 @@ class Stabilizer:
         support_quaternion = target.right_foot[1] if support == Support.RIGHT else (
             target.left_foot[1])
         steps = stepping.update(support, sensed.tilt, sensed.tilt_rate, height,
-                                _heading(support_quaternion), sensed.loaded, dt)
+                                heading(support_quaternion), sensed.loaded, dt)
         left, right = target.left_foot[0], target.right_foot[0]
         if not stepping.active():
             return _Plan((left, right), target.zmp, target.com)
@@ -462,6 +458,7 @@ class Stabilizer:
             tau=ff.tau,
             base_position=q_full[0:3].copy(),
             base_orientation=q_full[3:7].copy(),
+            base_velocity=v_full[:6].copy(),
             measured_zmp=sensed.zmp,
             diagnostics={},
         )
@@ -513,13 +510,13 @@ class Stabilizer:
         good = self._q_prev  # the warm start and kinematics of the next tick
         assert good is not None
         self._ik.hold(good)
-        q_full = r.full_q(q)
+        q_full, v_full = r.full_q(q), r.full_v(v)
         self._ff.place(r.full_q(good))
         diagnostics = {**last.diagnostics, "fault": reason, "faults": self.faults}
         return replace(
-            last, q=q_full[7:].copy(), v=r.full_v(v)[6:], base_position=q_full[0:3].copy(),
-            base_orientation=q_full[3:7].copy(), measured_zmp=None, diagnostics=diagnostics,
-            fault=reason,
+            last, q=q_full[7:].copy(), v=v_full[6:], base_position=q_full[0:3].copy(),
+            base_orientation=q_full[3:7].copy(), base_velocity=v_full[:6].copy(),
+            measured_zmp=None, diagnostics=diagnostics, fault=reason,
         )
 
     def _diagnostics(

@@ -1,10 +1,15 @@
-"""ROS 2 node `stabilizer`: WalkTarget in, JointState out, one for one (paper 4.2).
+"""ROS 2 node `stabilizer`: WalkTarget in, one joint command out per target (paper 4.2).
 
 Only converts: the feedback laws, the inverse kinematics and the feed-forward torques are
 `lipm_stabilizer.stabilizer`. Sensor messages (imu, left/right_foot_wrench) are optional; the
 core rejects implausible or mis-framed ones and fades its feedback out when they stop. A tick
 the core could not compute publishes the last good posture, coasted on or held, and reports
 ERROR.
+
+The command goes out as ``command_interface`` says: a JointState on joint_states, or for
+ros2_control a one-point JointTrajectory on joint_trajectory or a Float64MultiArray on commands,
+of the ``joints`` (``lipm_stabilizer.commands``). The commanded base goes to base_pose, odom
+(nav_msgs/Odometry) and /tf (``lipm_stabilizer.frames``).
 
 `stance` (geometry_msgs/PoseArray: the two soles of the last output, left then right) is
 published at ``STANCE_RATE`` with transient-local durability, so that a walk generator that
@@ -14,8 +19,8 @@ The 200 Hz path takes each WalkTarget and publishes its JointState as raw CDR by
 (``lipm_stabilizer.wire``): rclpy's own conversions of these two messages cost the node more
 than the whole-body IK (``lipm_common.cdr``). A WalkTarget in another encoding goes through
 rclpy's deserialisation; if this middleware does not read the JointState bytes back as written
-(checked at start-up), JointStates are published as messages. The two other outputs are filled
-in place and published only when someone listens.
+(checked at start-up), JointStates are published as messages. The other outputs are filled in
+place; those that are not the command are published only when someone listens.
 """
 
 from __future__ import annotations
@@ -29,13 +34,26 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 from diagnostic_msgs.msg import DiagnosticArray
-from geometry_msgs.msg import Point, PointStamped, Pose, PoseArray, PoseStamped, WrenchStamped
+from geometry_msgs.msg import (
+    Point,
+    PointStamped,
+    Pose,
+    PoseArray,
+    PoseStamped,
+    Transform,
+    TransformStamped,
+    WrenchStamped,
+)
 from lipm_msgs.msg import WalkTarget
+from nav_msgs.msg import Odometry
+from rclpy.duration import Duration
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile
 from rclpy.serialization import deserialize_message
 from sensor_msgs.msg import Imu, JointState
-from std_msgs.msg import Header
+from std_msgs.msg import Float64MultiArray, Header
+from tf2_msgs.msg import TFMessage
+from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
 from lipm_common import cdr
 from lipm_common.diagnostics import ERROR, OK, WARN, diagnostic_array
@@ -44,8 +62,10 @@ from lipm_common.ros_params import ParameterBinding, ParameterError
 from lipm_common.sides import SIDES, Side
 from lipm_common.throttle import Throttle
 from lipm_common.tick_stats import TickStats
+from lipm_stabilizer.commands import joint_indices
+from lipm_stabilizer.frames import base_pose, footprint
 from lipm_stabilizer.params import SPECS, StabilizerParams
-from lipm_stabilizer.stabilizer import Stabilizer, StabilizerFaultError
+from lipm_stabilizer.stabilizer import Output, Stabilizer, StabilizerFaultError
 from lipm_stabilizer.walk_target import Target
 from lipm_stabilizer.wire import JointStateWriter, imu, walk_target, wrench
 
@@ -66,6 +86,14 @@ def _set_xyz(msg: Point, v: np.ndarray) -> None:
     msg.x, msg.y, msg.z = v.tolist()
 
 
+def _set_xyzw(msg, q: np.ndarray) -> None:
+    msg.x, msg.y, msg.z, msg.w = q.tolist()
+
+
+def _doubles(values: np.ndarray) -> array:
+    return array("d", values.tobytes())
+
+
 def _stamp(msg) -> tuple[int, int]:
     return msg.sec, msg.nanosec
 
@@ -74,6 +102,13 @@ def _header(stamp: tuple[int, int], frame_id: str) -> Header:
     header = Header(frame_id=frame_id)
     header.stamp.sec, header.stamp.nanosec = stamp
     return header
+
+
+def _transform(pose: pin.SE3) -> Transform:
+    transform = Transform()
+    _set_xyz(transform.translation, pose.translation)
+    _set_xyzw(transform.rotation, pin.Quaternion(pose.rotation).coeffs())
+    return transform
 
 
 def _seconds(stamp) -> float:
@@ -129,9 +164,24 @@ class StabilizerNode(Node):
             self._core = Stabilizer(self._binding.params)
         except (OSError, ValueError) as err:
             raise ParameterError(f"cannot load the robot: {err}") from None
+        p = self._binding.params
+        robot = self._core.robot
+        try:
+            self._command_joints = joint_indices(robot.joint_names, p.joints)
+        except ValueError as err:
+            raise ParameterError(str(err)) from None
         qos = QoSProfile(depth=10)
-        self._pub_joints = self.create_publisher(JointState, "joint_states", qos)
+        self._interface = p.command_interface
+        self._pub_command = self.create_publisher(
+            *{"joint_states": (JointState, "joint_states"),
+              "joint_trajectory": (JointTrajectory, "joint_trajectory"),
+              "forward_command": (Float64MultiArray, "commands")}[self._interface], qos
+        )
         self._pub_base = self.create_publisher(PoseStamped, "base_pose", qos)
+        self._pub_odom = self.create_publisher(Odometry, "odom", qos)
+        # tf2's own broadcasters: reliable, 100 deep
+        self._pub_tf = self.create_publisher(TFMessage, "/tf", QoSProfile(depth=100)) \
+            if p.publish_tf else None
         self._pub_zmp = self.create_publisher(PointStamped, "measured_zmp", qos)
         self._pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", qos)
         self._pub_stance = self.create_publisher(
@@ -154,10 +204,19 @@ class StabilizerNode(Node):
         self._stats = TickStats()
         self._throttle = Throttle(LOG_PERIOD)
         # output messages reused from tick to tick (see the module docstring)
-        self._joints = JointState(name=list(self._core.robot.joint_names))
+        self._joints = JointState(name=list(robot.joint_names))
         self._writer = JointStateWriter(self._joints.name)
-        self._raw_joints = self._writer_reads_back()
+        self._raw_joints = self._interface == "joint_states" and self._writer_reads_back()
+        names = [robot.joint_names[i] for i in self._command_joints]
+        self._trajectory = JointTrajectory(joint_names=names, points=[JointTrajectoryPoint(
+            time_from_start=Duration(seconds=p.trajectory_time_from_start).to_msg())])
+        self._forward = Float64MultiArray()
+        self._forward_efforts = p.forward_command_interface == "effort"
         self._base = PoseStamped()
+        self._odom = Odometry(child_frame_id=p.base_frame)
+        self._to_base = TransformStamped(child_frame_id=p.base_frame)
+        self._to_footprint = TransformStamped(child_frame_id=p.footprint_frame)
+        self._footprint_frame = p.footprint_frame
         self._zmp = PointStamped()
         self._last_diagnostics: dict = {}
         self._rejected_targets = 0
@@ -165,11 +224,13 @@ class StabilizerNode(Node):
         self._last_stamp: tuple[tuple[int, int], str] | None = None
         self.create_timer(1.0, self._publish_diagnostics)
         self.create_timer(1.0 / STANCE_RATE, self._publish_stance)
-        robot = self._core.robot
         self.get_logger().info(
-            f"robot {self._binding.params.robot!r}: {len(robot.joint_names)} actuated joints, "
-            f"{robot.mass:.2f} kg; feet {self._binding.params.left_foot_frame!r} / "
-            f"{self._binding.params.right_foot_frame!r}"
+            f"robot {p.robot!r}: {len(robot.joint_names)} actuated joints, "
+            f"{robot.mass:.2f} kg; feet {p.left_foot_frame!r} / {p.right_foot_frame!r}; "
+            f"command on {self._pub_command.topic_name} ({self._interface}"
+            + (f", {len(names)} joints" if self._interface != "joint_states" else "")
+            + (f", {p.forward_command_interface}" if self._interface == "forward_command" else "")
+            + ")"
         )
 
     def _on_change(self, new: StabilizerParams, changed: set[str]) -> str | None:
@@ -235,30 +296,11 @@ class StabilizerNode(Node):
             return
         if out.fault and self._throttle.ready("fault"):
             self.get_logger().error(f"tick failed, holding the last good posture: {out.fault}")
-        base_listened = self._pub_base.get_subscription_count() > 0  # the rest costs only then
+        header = _header(stamp, frame_id)
+        self._publish_command(out, stamp, header)
+        self._publish_base(out, header)
         measured_zmp = out.measured_zmp
-        if measured_zmp is not None and self._pub_zmp.get_subscription_count() == 0:
-            measured_zmp = None
-        header = None
-        if not self._raw_joints or base_listened or measured_zmp is not None:
-            header = _header(stamp, frame_id)
-        if self._raw_joints:
-            self._pub_joints.publish(self._writer.write(stamp, frame_id, out.q, out.v, out.tau))
-        else:
-            joints = self._joints
-            joints.header = header
-            joints.position = array("d", out.q.tobytes())
-            joints.velocity = array("d", out.v.tobytes())
-            joints.effort = array("d", out.tau.tobytes())
-            self._pub_joints.publish(joints)
-        if base_listened:
-            base = self._base
-            base.header = header
-            _set_xyz(base.pose.position, out.base_position)
-            o = base.pose.orientation
-            o.x, o.y, o.z, o.w = out.base_orientation.tolist()
-            self._pub_base.publish(base)
-        if measured_zmp is not None:
+        if measured_zmp is not None and self._pub_zmp.get_subscription_count() > 0:
             zmp = self._zmp
             zmp.header = header
             _set_xyz(zmp.point, measured_zmp)
@@ -266,6 +308,65 @@ class StabilizerNode(Node):
         self._last_diagnostics = out.diagnostics
         self._last_stamp = (stamp, frame_id)
         self._stats.tick(arrival, time.perf_counter() - began)
+
+    def _publish_command(self, out: Output, stamp: tuple[int, int], header: Header) -> None:
+        """The joint command on the configured interface (``command_interface``)."""
+        if self._interface == "joint_states":
+            if self._raw_joints:
+                self._pub_command.publish(
+                    self._writer.write(stamp, header.frame_id, out.q, out.v, out.tau))
+                return
+            joints = self._joints
+            joints.header = header
+            joints.position, joints.velocity, joints.effort = (
+                _doubles(out.q), _doubles(out.v), _doubles(out.tau))
+            self._pub_command.publish(joints)
+            return
+        chosen = self._command_joints
+        if self._interface == "joint_trajectory":
+            trajectory = self._trajectory
+            trajectory.header = header
+            point = trajectory.points[0]
+            point.positions, point.velocities, point.effort = (
+                _doubles(out.q[chosen]), _doubles(out.v[chosen]), _doubles(out.tau[chosen]))
+            self._pub_command.publish(trajectory)
+        else:
+            self._forward.data = _doubles((out.tau if self._forward_efforts else out.q)[chosen])
+            self._pub_command.publish(self._forward)
+
+    def _publish_base(self, out: Output, header: Header) -> None:
+        """base_pose, odom and /tf, each only while someone listens (they cost the tick)."""
+        if self._pub_base.get_subscription_count() > 0:
+            base = self._base
+            base.header = header
+            _set_xyz(base.pose.position, out.base_position)
+            _set_xyzw(base.pose.orientation, out.base_orientation)
+            self._pub_base.publish(base)
+        if self._pub_odom.get_subscription_count() > 0:
+            odom = self._odom
+            odom.header = header
+            _set_xyz(odom.pose.pose.position, out.base_position)
+            _set_xyzw(odom.pose.pose.orientation, out.base_orientation)
+            _set_xyz(odom.twist.twist.linear, out.base_velocity[:3])
+            _set_xyz(odom.twist.twist.angular, out.base_velocity[3:])
+            self._pub_odom.publish(odom)
+        if self._pub_tf is not None and self._pub_tf.get_subscription_count() > 0:
+            self._pub_tf.publish(TFMessage(transforms=self._transforms(out, header)))
+
+    def _transforms(self, out: Output, header: Header) -> list[TransformStamped]:
+        """odom -> base_frame, and base_frame -> footprint_frame when there is one."""
+        to_base = self._to_base
+        to_base.header = header
+        _set_xyz(to_base.transform.translation, out.base_position)
+        _set_xyzw(to_base.transform.rotation, out.base_orientation)
+        soles = self._core.stance() if self._footprint_frame else None
+        if soles is None:
+            return [to_base]
+        under = footprint(base_pose(out.base_position, out.base_orientation), soles)
+        to_floor = self._to_footprint
+        to_floor.header = Header(stamp=header.stamp, frame_id=to_base.child_frame_id)
+        to_floor.transform = _transform(under)
+        return [to_base, to_floor]
 
     def _publish_stance(self) -> None:
         soles = self._core.stance()
