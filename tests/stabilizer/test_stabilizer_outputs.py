@@ -1,0 +1,209 @@
+"""stabilizer's outputs for the stacks around it, through ROS: /tf and odom of the commanded
+base (REP-105/120), and the joint command on each ros2_control interface."""
+
+from __future__ import annotations
+
+from collections import deque
+from itertools import pairwise
+
+import numpy as np
+import pinocchio as pin
+import pytest
+from geometry_msgs.msg import PoseStamped
+from lipm_msgs.msg import StepCommand as StepCommandMsg
+from lipm_msgs.msg import WalkTarget
+from nav_msgs.msg import Odometry
+from sensor_msgs.msg import JointState
+from std_msgs.msg import Float64MultiArray, Header
+from tf2_msgs.msg import TFMessage
+from trajectory_msgs.msg import JointTrajectory
+from visualization_msgs.msg import MarkerArray
+
+from lipm_common.step_command import StepCommand
+from lipm_walk_gen.generator import WalkGenerator
+from lipm_walk_gen.messages import fill_walk_target, pattern_stamp
+from lipm_walk_gen.params import WalkParams
+
+pytestmark = pytest.mark.ros
+
+ORIGIN_NS = 1_000_000_000_000
+RATE = 200.0
+
+
+def _targets(count: int) -> list[WalkTarget]:
+    """A walk from rest that strides forward, sideways and turns, as the walk generator would
+    publish it."""
+    gen = WalkGenerator(WalkParams.defaults())
+    gen.set_command(StepCommand(walk=True, stride_x=0.15, stride_y=0.03, turn=0.2))
+    out = []
+    for k in range(count):
+        t = k / RATE
+        header = Header(stamp=pattern_stamp(ORIGIN_NS, t), frame_id="odom")
+        out.append(fill_walk_target(WalkTarget(), header, gen.sample(t), ORIGIN_NS))
+    return out
+
+
+def _stamp(msg) -> int:
+    return msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+
+
+def _pose(p, q) -> pin.SE3:
+    return pin.XYZQUATToSE3(np.array([p.x, p.y, p.z, q.x, q.y, q.z, q.w]))
+
+
+def _feed(ros, pub, targets: list[WalkTarget]) -> None:
+    for msg in targets:
+        pub.publish(msg)
+        ros.spin_for(0.004)
+
+
+def test_tf_and_odometry_are_the_commanded_base(ros, nodes):
+    tf = ros.subscribe(TFMessage, "/tf")
+    odom = ros.subscribe(Odometry, "odom")
+    base = ros.subscribe(PoseStamped, "base_pose")
+    joints = ros.subscribe(JointState, "joint_states")
+    proc = nodes.start("lipm_stabilizer", "stabilizer")
+    pub = ros.publisher(WalkTarget, "walk_target", depth=400)
+    assert ros.wait_for_subscriber(pub, timeout=30.0), proc.output()
+    assert ros.wait_for(lambda: proc.popen.poll() is None and all(
+        ros.node.count_publishers(t) for t in ("/tf", "odom", "base_pose", "joint_states")))
+    ros.spin_for(1.0)  # every subscription matched before the first target
+    targets = _targets(400)
+    _feed(ros, pub, targets)
+    assert ros.wait_for(lambda: min(map(len, (tf, odom, base, joints))) >= len(targets)), (
+        f"{len(tf)} tf, {len(odom)} odom, {len(base)} base_pose, {len(joints)} joint_states "
+        f"of {len(targets)}\n{proc.output()}")
+
+    # one /tf message per joint state, at its stamp: odom -> base_link -> base_footprint
+    assert [_stamp(m.transforms[0]) for m in tf.messages] == [
+        _stamp(m) for m in joints.messages]
+    poses = {_stamp(m): _pose(m.pose.position, m.pose.orientation) for m in base.messages}
+    worst = 0.0
+    for msg in tf.messages:
+        to_base, to_floor = msg.transforms
+        assert (to_base.header.frame_id, to_base.child_frame_id) == ("odom", "base_link")
+        assert (to_floor.header.frame_id, to_floor.child_frame_id) == ("base_link",
+                                                                       "base_footprint")
+        assert _stamp(to_base) == _stamp(to_floor)
+        t = to_base.transform
+        in_odom = _pose(t.translation, t.rotation)
+        worst = max(worst, np.abs(pin.log6(in_odom.actInv(poses[_stamp(to_base)])).vector).max())
+        f = to_floor.transform
+        floor = in_odom * _pose(f.translation, f.rotation)
+        assert abs(floor.translation[2]) < 1e-6  # the soles stand on z = 0
+        assert np.allclose(floor.translation[:2], in_odom.translation[:2], atol=1e-9)
+        assert np.allclose(floor.rotation[:, 2], [0.0, 0.0, 1.0], atol=1e-9)
+    assert worst < 1e-9
+
+    # Odometry: the base pose, and a twist (base frame) that carries each pose to the next
+    by_stamp = {_stamp(m): m for m in odom.messages}
+    stamps = sorted(by_stamp)
+    assert stamps == sorted(poses)
+    moved = worst_twist = 0.0
+    for before, now in pairwise(stamps):
+        prev, cur = by_stamp[before], by_stamp[now]
+        assert (cur.header.frame_id, cur.child_frame_id) == ("odom", "base_link")
+        m0, m1 = (_pose(m.pose.pose.position, m.pose.pose.orientation) for m in (prev, cur))
+        assert np.abs(pin.log6(m1.actInv(poses[now])).vector).max() < 1e-9
+        tw = cur.twist.twist
+        twist = np.array([tw.linear.x, tw.linear.y, tw.linear.z,
+                          tw.angular.x, tw.angular.y, tw.angular.z])
+        finite = pin.log6(m0.actInv(m1)).vector / ((now - before) * 1e-9)
+        worst_twist = max(worst_twist, np.abs(twist - finite).max())
+        moved = max(moved, np.abs(twist).max())
+    assert worst_twist < 1e-6  # the poses on the wire are rounded to double, the stamps to ns
+    assert moved > 0.1, "the base never moved"
+
+
+def test_the_tf_tree_joins_odom_to_every_frame_the_walk_markers_use(ros, nodes):
+    tf = ros.subscribe(TFMessage, "/tf")
+    markers = ros.subscribe(MarkerArray, "footstep_markers")
+    stabilizer = nodes.start("lipm_stabilizer", "stabilizer")
+    walker = nodes.start("lipm_walk_gen", "walk_generator")
+    command = ros.publisher(StepCommandMsg, "step_command")
+    assert ros.wait_for(lambda: len(tf) > 10 and len(markers) > 0, timeout=40.0), (
+        stabilizer.output() + walker.output())
+    for _ in range(100):  # walk a few steps: the planned and placed soles are drawn
+        command.publish(StepCommandMsg(walk=True, stride_x=0.1))
+        ros.spin_for(0.02)
+    parents = {t.child_frame_id: t.header.frame_id for m in tf.messages for t in m.transforms}
+    joined = {"odom"}
+    frontier = deque(["odom"])
+    while frontier:
+        frame = frontier.popleft()
+        children = [c for c, p in parents.items() if p == frame and c not in joined]
+        joined.update(children)
+        frontier.extend(children)
+    assert {"odom", "base_link", "base_footprint"} <= joined
+    used = {m.header.frame_id for array in markers.messages for m in array.markers}
+    namespaces = {m.ns for array in markers.messages for m in array.markers}
+    assert {"placed", "planned"} <= namespaces
+    assert used and used <= joined, f"marker frames {used}, tree from odom {joined}"
+
+
+def _start_pair(nodes, interface: str, joints: list[str], *extra: str):
+    """A stabilizer named after its interface, its command on a topic of that name."""
+    ros_args = ["-r", f"__node:=stab_{interface}", "-p", f"command_interface:={interface}",
+                *(["-p", f"joints:={joints!r}"] if joints else []),
+                "-r", f"joint_states:=js_{interface}",
+                "-r", f"joint_trajectory:=jt_{interface}", "-r", f"commands:=fc_{interface}",
+                "-r", f"stance:=stance_{interface}"]
+    for setting in extra:
+        ros_args += ["-p", setting]
+    return nodes.start("lipm_stabilizer", "stabilizer", ros_args=tuple(ros_args))
+
+
+LEG_ORDER = [f"leg_{side}_{i}_joint" for side in ("right", "left") for i in range(6, 0, -1)]
+"""Not the model's order: both legs, right first, ankle to hip."""
+
+
+def test_every_command_interface_carries_the_joint_states_values(ros, nodes):
+    state = ros.subscribe(JointState, "js_joint_states")
+    trajectory = ros.subscribe(JointTrajectory, "jt_joint_trajectory")
+    positions = ros.subscribe(Float64MultiArray, "fc_forward_command")
+    efforts = ros.subscribe(Float64MultiArray, "fc_forward_command_effort")
+    procs = [
+        _start_pair(nodes, "joint_states", []),
+        _start_pair(nodes, "joint_trajectory", LEG_ORDER),
+        _start_pair(nodes, "forward_command", LEG_ORDER),
+        nodes.start("lipm_stabilizer", "stabilizer", ros_args=(
+            "-r", "__node:=stab_effort", "-p", "command_interface:=forward_command",
+            "-p", "forward_command_interface:=effort", "-p", f"joints:={LEG_ORDER!r}",
+            "-r", "commands:=fc_forward_command_effort", "-r", "joint_states:=js_effort",
+            "-r", "stance:=stance_effort")),
+    ]
+    pub = ros.publisher(WalkTarget, "walk_target", depth=400)
+    log = lambda: "\n".join(p.output() for p in procs)  # noqa: E731
+    assert ros.wait_for(lambda: pub.get_subscription_count() >= 4, timeout=60.0), log()
+    ros.spin_for(1.0)
+    targets = _targets(200)
+    _feed(ros, pub, targets)
+    everything = (state, trajectory, positions, efforts)
+    assert ros.wait_for(lambda: min(map(len, everything)) >= len(targets)), (
+        [len(r) for r in everything], log())
+    assert [_stamp(m) for m in trajectory.messages] == [_stamp(m) for m in targets]
+
+    names = state.messages[0].name
+    chosen = [names.index(j) for j in LEG_ORDER]
+    q = np.array([m.position for m in state.messages])[:, chosen]
+    v = np.array([m.velocity for m in state.messages])[:, chosen]
+    tau = np.array([m.effort for m in state.messages])[:, chosen]
+    assert np.ptp(q, axis=0).max() > 0.05 and np.abs(tau).max() > 1.0  # the legs worked
+    for m in trajectory.messages:
+        assert m.joint_names == LEG_ORDER and len(m.points) == 1
+        assert (m.points[0].time_from_start.sec, m.points[0].time_from_start.nanosec) == (
+            0, 10_000_000)
+    point = [m.points[0] for m in trajectory.messages]
+    assert np.array_equal([p.positions for p in point], q)
+    assert np.array_equal([p.velocities for p in point], v)
+    assert np.array_equal([p.effort for p in point], tau)
+    assert np.array_equal([m.data for m in positions.messages], q)
+    assert np.array_equal([m.data for m in efforts.messages], tau)
+
+
+def test_a_joint_the_model_lacks_stops_the_node_naming_it(nodes):
+    proc = nodes.start("lipm_stabilizer", "stabilizer", ros_args=(
+        "-p", "command_interface:=forward_command",
+        "-p", "joints:=['leg_left_1_joint', 'arm_left_9_joint']"))
+    assert proc.wait(60.0) not in (None, 0), proc.output()
+    assert "the robot model has no joint 'arm_left_9_joint'" in proc.output()
