@@ -32,8 +32,26 @@ def test_by_default_the_three_nodes_on_the_wall_clock() -> None:
     for spec in specs.values():
         assert dict(spec.params)["use_sim_time"] == "false"
         assert not spec.remaps
-    assert specs["stabilizer"].params_files == ("/share/lipm_stabilizer/config/stabilizer.yaml",)
+    assert specs["stabilizer"].params_files == (
+        "/share/lipm_stabilizer/config/stabilizer.yaml",
+        "/share/lipm_bringup/config/controllers.yaml")
+    stabilizer = dict(specs["stabilizer"].params)
+    assert (stabilizer["command_interface"], stabilizer["publish_tf"]) == ("joint_states", "true")
+    assert (stabilizer["base_frame"], stabilizer["footprint_frame"]) == ("base_link",
+                                                                         "base_footprint")
+    assert dict(specs["walk_generator"].params)["frame_id"] == "odom"
     assert dict(specs["teleop"].params)["profile"] == "game_controller"
+
+
+@pytest.mark.parametrize(("interface", "topic"), [("joint_trajectory", "joint_trajectory"),
+                                                  ("forward_command", "commands")])
+def test_a_controller_takes_the_command_on_its_own_topic(interface: str, topic: str) -> None:
+    specs = _specs(command_interface=interface, controller="leg_controller",
+                   controllers_file="/my/controllers.yaml")
+    stabilizer = specs["stabilizer"]
+    assert dict(stabilizer.params)["command_interface"] == interface
+    assert stabilizer.params_files[-1] == "/my/controllers.yaml"
+    assert (topic, f"/leg_controller/{topic}") in stabilizer.remaps
 
 
 def test_a_scenario_adds_the_virtual_gamepad_last_in_the_profiles_layout() -> None:

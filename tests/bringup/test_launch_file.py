@@ -85,6 +85,8 @@ def _text(value: Any) -> str:
     {},
     {"scenario": "paper_experiment", "profile": "xbox"},
     {"scenario": "circle", "sim": "true", "real_time_factor": "0.5"},
+    {"command_interface": "forward_command", "forward_command_interface": "effort",
+     "controller": "leg_effort_controller", "frame_id": "world", "footprint_frame": ""},
 ])
 def test_it_starts_the_walk_graph_as_walk_demo_does(arguments: dict[str, str]) -> None:
     from ament_index_python.packages import get_package_share_directory

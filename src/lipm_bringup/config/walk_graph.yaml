@@ -24,22 +24,68 @@ arguments:
   real_time_factor:
     default: "1.0"
     description: with sim, simulated seconds per wall-clock second
+  frame_id:
+    default: odom
+    description: >-
+      the walk's fixed frame (REP-105 odom): the walk generator's poses and markers, the
+      parent of the base on /tf
+  base_frame:
+    default: base_link
+    description: the base's frame on /tf and odom, the robot model's root link
+  footprint_frame:
+    default: base_footprint
+    description: REP-120 frame on the floor under the base ("" = none)
+  publish_tf:
+    default: "true"
+    description: >-
+      the stabilizer publishes frame_id -> base_frame on /tf (false where a state estimator
+      does)
+  command_interface:
+    default: joint_states
+    description: >-
+      the stabilizer's joint command: joint_states (JointState), joint_trajectory
+      (JointTrajectory for a joint_trajectory_controller) or forward_command
+      (Float64MultiArray for a forward_command_controller); not with sim, whose servo takes
+      joint_states
+  forward_command_interface:
+    default: position
+    description: with forward_command, send the positions or the efforts
+  controller:
+    default: ""
+    description: >-
+      the ros2_control controller that takes the command: its topic
+      /CONTROLLER/joint_trajectory or /CONTROLLER/commands ("" = the stabilizer's own
+      joint_trajectory or commands)
+  controllers_file:
+    default: $(find-pkg-share lipm_bringup)/config/controllers.yaml
+    description: >-
+      parameter file holding the stabilizer's joints, the controller's in its order (the
+      example: Talos's legs)
 
 nodes:
   - package: lipm_stabilizer
     executable: stabilizer
     parameters:
       - $(find-pkg-share lipm_stabilizer)/config/stabilizer.yaml
+      - $(var controllers_file)
       - use_sim_time: $(var sim)
+        command_interface: $(var command_interface)
+        forward_command_interface: $(var forward_command_interface)
+        publish_tf: $(var publish_tf)
+        base_frame: $(var base_frame)
+        footprint_frame: $(var footprint_frame)
     remappings:
       # With the simulator the joint targets go to its servo; joint_states is its measurement.
       - {from: joint_states, to: joint_command, if: sim}
+      - {from: joint_trajectory, to: /$(var controller)/joint_trajectory, if: controller}
+      - {from: commands, to: /$(var controller)/commands, if: controller}
 
   - package: lipm_walk_gen
     executable: walk_generator
     parameters:
       - $(find-pkg-share lipm_walk_gen)/config/walk_generator.yaml
       - use_sim_time: $(var sim)
+        frame_id: $(var frame_id)
 
   - package: lipm_teleop
     executable: teleop

@@ -105,7 +105,7 @@ def generate_launch_description() -> LaunchDescription:
     graph = load_graph()
     arguments = graph.arguments
     declared = [
-        DeclareLaunchArgument(a.name, default_value=a.default, description=a.description)
+        DeclareLaunchArgument(a.name, default_value=_value(a.default), description=a.description)
         for a in arguments.values()
     ] + [DeclareLaunchArgument(name, default_value=default, description=description)
          for name, (default, description) in ARGUMENTS.items()]

@@ -76,7 +76,9 @@ class Graph:
         unknown = sorted(set(values) - set(self.arguments))
         if unknown:
             raise ValueError(f"unknown argument(s) of the walk graph: {', '.join(unknown)}")
-        args = {name: values.get(name, a.default) for name, a in self.arguments.items()}
+        # a default may name a package's share directory, never another argument
+        args = {name: values[name] if name in values else _substitute(a.default, {}, share)
+                for name, a in self.arguments.items()}
         for name, value in args.items():
             if self.arguments[name].is_switch and value.lower() not in _SWITCH_VALUES:
                 raise ValueError(f"argument {name} is true or false, not {value!r}")
