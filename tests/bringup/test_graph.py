@@ -24,6 +24,7 @@ def test_argv_is_the_ros2_run_command_line() -> None:
         "/pre/pkg/lib/pkg/exe", "--ros-args", "--params-file", "/a.yaml", "-p", "a:=1",
         "-r", "from:=to"]
     assert NodeSpec("pkg", "exe").argv(prefix=lambda p: f"/pre/{p}") == ["/pre/pkg/lib/pkg/exe"]
+    assert NodeSpec("pkg", "exe", (), (("frame", ""),)).argv(prefix=lambda p: p)[-1] == "frame:=''"
 
 
 def test_by_default_the_three_nodes_on_the_wall_clock() -> None:

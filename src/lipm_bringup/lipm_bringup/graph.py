@@ -52,6 +52,7 @@ class NodeSpec:
         for path in self.params_files:
             ros_args += ["--params-file", path]
         for name, value in self.params:
+            value = value or "''"  # rcl refuses "name:=" for the empty string
             ros_args += ["-p", f"{name}:={value}"]
         for source, target in self.remaps:
             ros_args += ["-r", f"{source}:={target}"]
