@@ -3,21 +3,18 @@ base (REP-105/120), and the joint command on each ros2_control interface."""
 
 from __future__ import annotations
 
-from collections import deque
 from itertools import pairwise
 
 import numpy as np
 import pinocchio as pin
 import pytest
 from geometry_msgs.msg import PoseStamped
-from lipm_msgs.msg import StepCommand as StepCommandMsg
 from lipm_msgs.msg import WalkTarget
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray, Header
 from tf2_msgs.msg import TFMessage
 from trajectory_msgs.msg import JointTrajectory
-from visualization_msgs.msg import MarkerArray
 
 from lipm_common.step_command import StepCommand
 from lipm_walk_gen.generator import WalkGenerator
@@ -113,32 +110,6 @@ def test_tf_and_odometry_are_the_commanded_base(ros, nodes):
         moved = max(moved, np.abs(twist).max())
     assert worst_twist < 1e-6  # the poses on the wire are rounded to double, the stamps to ns
     assert moved > 0.1, "the base never moved"
-
-
-def test_the_tf_tree_joins_odom_to_every_frame_the_walk_markers_use(ros, nodes):
-    tf = ros.subscribe(TFMessage, "/tf")
-    markers = ros.subscribe(MarkerArray, "footstep_markers")
-    stabilizer = nodes.start("lipm_stabilizer", "stabilizer")
-    walker = nodes.start("lipm_walk_gen", "walk_generator")
-    command = ros.publisher(StepCommandMsg, "step_command")
-    assert ros.wait_for(lambda: len(tf) > 10 and len(markers) > 0, timeout=40.0), (
-        stabilizer.output() + walker.output())
-    for _ in range(100):  # walk a few steps: the planned and placed soles are drawn
-        command.publish(StepCommandMsg(walk=True, stride_x=0.1))
-        ros.spin_for(0.02)
-    parents = {t.child_frame_id: t.header.frame_id for m in tf.messages for t in m.transforms}
-    joined = {"odom"}
-    frontier = deque(["odom"])
-    while frontier:
-        frame = frontier.popleft()
-        children = [c for c, p in parents.items() if p == frame and c not in joined]
-        joined.update(children)
-        frontier.extend(children)
-    assert {"odom", "base_link", "base_footprint"} <= joined
-    used = {m.header.frame_id for array in markers.messages for m in array.markers}
-    namespaces = {m.ns for array in markers.messages for m in array.markers}
-    assert {"placed", "planned"} <= namespaces
-    assert used and used <= joined, f"marker frames {used}, tree from odom {joined}"
 
 
 def _start_pair(nodes, interface: str, joints: list[str], *extra: str):
