@@ -100,3 +100,9 @@ def test_unknown_arguments_and_substitutions_are_refused(tmp_path: Path) -> None
     path.write_text(yaml.safe_dump(doc))
     with pytest.raises(ValueError, match="names no argument"):
         load_graph(path)
+
+
+def test_the_readme_lists_every_argument() -> None:
+    readme = (Path(__file__).resolve().parents[2] / "src/lipm_bringup/README.md").read_text()
+    missing = [name for name in load_graph().arguments if f"| `{name}` |" not in readme]
+    assert not missing
