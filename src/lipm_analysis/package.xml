@@ -15,9 +15,9 @@
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
-  <exec_depend>python3-rosbags-pip</exec_depend>
   <exec_depend>pinocchio</exec_depend>
-  <exec_depend>example-robot-data</exec_depend>
+
+  <!-- no rosdep key: rosbags and example-robot-data from pip (requirements.txt) -->
 
   <test_depend>python3-pytest</test_depend>
 

@@ -23,7 +23,8 @@
   <exec_depend>joy</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rviz2</exec_depend>
-  <exec_depend>example-robot-data</exec_depend>
+
+  <!-- no rosdep key: example-robot-data (Talos's URDF for robot_state_publisher) from pip (requirements.txt) -->
 
   <test_depend>python3-pytest</test_depend>
   <test_depend>launch_testing</test_depend>

@@ -11,9 +11,6 @@
   <exec_depend>lipm_stabilizer</exec_depend>
   <exec_depend>lipm_walk_gen</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
-  <exec_depend>python3-mujoco-pip</exec_depend>
-  <!-- talos_reduced_box.urdf: the stabilizer's Talos with boxes under the feet -->
-  <exec_depend>example-robot-data</exec_depend>
   <!-- the simulator node -->
   <exec_depend>rclpy</exec_depend>
   <exec_depend>builtin_interfaces</exec_depend>
@@ -22,6 +19,9 @@
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
+
+  <!-- no rosdep key: mujoco, and example-robot-data (talos_reduced_box.urdf: the stabilizer's
+       Talos with boxes under the feet), from pip (requirements.txt) -->
 
   <test_depend>python3-pytest</test_depend>
 

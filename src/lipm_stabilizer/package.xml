@@ -25,7 +25,8 @@
   <exec_depend>trajectory_msgs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>pinocchio</exec_depend>
-  <exec_depend>example-robot-data</exec_depend>
+
+  <!-- no rosdep key: example-robot-data (Talos) from pip (requirements.txt) -->
 
   <test_depend>python3-pytest</test_depend>
 

@@ -16,7 +16,8 @@
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <!-- gamepad_bridge: SDL2 game controllers (pip: pygame-ce; the rosdep key installs pygame) -->
-  <exec_depend>python3-pygame</exec_depend>
+
+  <!-- no rosdep key: pygame-ce (gamepad_bridge only) from pip (requirements.txt) -->
 
   <test_depend>python3-pytest</test_depend>
 
