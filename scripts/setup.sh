@@ -86,7 +86,7 @@ mkdir -p "$REPO/log"
 # was built before, to keep it current).
 BASE_PATHS=(src)
 if [ "$MODE" = ros-wheels ] && { [ ! -f "$VENV/share/tf2_msgs/package.xml" ] || [ -d "$REPO/install/tf2_msgs" ]; }; then
-  BASE_PATHS+=(interfaces)
+  BASE_PATHS+=(interfaces/tf2_msgs)  # interfaces/COLCON_IGNORE keeps a ROS workspace out
 fi
 say "colcon build"
 colcon --log-base "$REPO/log" build --base-paths "${BASE_PATHS[@]}" --build-base build --install-base install \
