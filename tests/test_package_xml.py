@@ -56,5 +56,5 @@ def test_what_rosdep_cannot_resolve_is_in_the_pip_requirements() -> None:
     required = {re.split(r"[\s#=<>]", line, maxsplit=1)[0]
                 for line in (REPO / "requirements.txt").read_text().splitlines()
                 if line and not line.startswith("#")}
-    assert PIP_ONLY <= required
+    assert required >= PIP_ONLY
     assert not PIP_ONLY & ROSDEP_KEYS

@@ -25,9 +25,11 @@ def test_footprint_lies_on_the_lower_sole_under_the_base_with_its_heading(
     right_z: float,
 ) -> None:
     base = pin.SE3(pin.utils.rpyToMatrix(roll, pitch, yaw), np.array([x, y, z]))
-    soles = tuple(pin.SE3(np.eye(3), np.array([x + 0.1, y + dy, h]))
-                  for dy, h in ((0.1, left_z), (-0.1, right_z)))
-    in_odom = base * footprint(base, soles)  # base_link -> base_footprint, chained from odom
+    quaternion = pin.Quaternion(base.rotation).coeffs()
+    translation, rotation = footprint(base.translation, quaternion, min(left_z, right_z))
+    under = pin.XYZQUATToSE3(np.array([*translation, *rotation]))
+    assert np.linalg.norm(rotation) == pytest.approx(1.0, abs=1e-12)
+    in_odom = base * under  # base_link -> base_footprint, chained from odom
     assert np.allclose(in_odom.translation, [x, y, min(left_z, right_z)], atol=1e-12)
     assert np.allclose(in_odom.rotation[:, 2], [0.0, 0.0, 1.0], atol=1e-12)  # level
     forward = base.rotation[:2, 0] / np.linalg.norm(base.rotation[:2, 0])

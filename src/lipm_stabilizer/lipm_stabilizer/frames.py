@@ -26,11 +26,22 @@ def base_pose(position: np.ndarray, orientation: np.ndarray) -> pin.SE3:
                    np.asarray(position, dtype=float))
 
 
-def footprint(base: pin.SE3, soles: tuple[pin.SE3, pin.SE3]) -> pin.SE3:
-    """base_footprint in the base frame: at the height of the lower sole, under the base's
-    origin, with the base's heading and no roll or pitch (REP-120)."""
-    x, y, _ = base.translation
-    floor = min(sole.translation[2] for sole in soles)
-    yaw = heading(pin.Quaternion(base.rotation).coeffs())
-    on_floor = pin.SE3(pin.utils.rpyToMatrix(0.0, 0.0, yaw), np.array([x, y, floor]))
-    return base.actInv(on_floor)
+def footprint(
+    position: np.ndarray, orientation: np.ndarray, floor: float
+) -> tuple[list[float], list[float]]:
+    """base_footprint in the frame of a base at ``position`` with unit quaternion
+    ``orientation`` (x, y, z, w) in odom: at height ``floor`` (the lower sole's) under the
+    base's origin, with the base's heading and no roll or pitch (REP-120). Translation and
+    quaternion x, y, z, w.
+
+    Seen from the base, the footprint is turned by ``conj(q) qz(yaw)`` and lies ``floor -
+    position.z`` along odom's z axis, which is the third row of the base's rotation.
+    """
+    x, y, z, w = orientation.tolist()
+    half = 0.5 * heading(orientation)
+    s, c = math.sin(half), math.cos(half)
+    drop = floor - float(position[2])
+    translation = [2.0 * (x * z - w * y) * drop, 2.0 * (y * z + w * x) * drop,
+                   (1.0 - 2.0 * (x * x + y * y)) * drop]
+    rotation = [-x * c - y * s, x * s - y * c, w * s - z * c, w * c + z * s]  # conj(q) qz(yaw)
+    return translation, rotation

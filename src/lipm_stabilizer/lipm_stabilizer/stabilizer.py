@@ -71,6 +71,7 @@ class Output:
     base_position: np.ndarray
     base_orientation: np.ndarray  # x, y, z, w
     base_velocity: np.ndarray  # linear, angular [m/s, rad/s], base frame: since the last output
+    floor: float  # [m] height of the lower sole target: where the robot stands (REP-120)
     measured_zmp: np.ndarray | None
     diagnostics: dict[str, Any]
     fault: str = ""  # why this tick failed and coasted or held the posture ("" when it did not)
@@ -459,6 +460,7 @@ class Stabilizer:
             base_position=q_full[0:3].copy(),
             base_orientation=q_full[3:7].copy(),
             base_velocity=v_full[:6].copy(),
+            floor=min(float(tasks.left.translation[2]), float(tasks.right.translation[2])),
             measured_zmp=sensed.zmp,
             diagnostics={},
         )

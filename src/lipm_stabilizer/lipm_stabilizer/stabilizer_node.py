@@ -40,7 +40,6 @@ from geometry_msgs.msg import (
     Pose,
     PoseArray,
     PoseStamped,
-    Transform,
     TransformStamped,
     WrenchStamped,
 )
@@ -63,7 +62,7 @@ from lipm_common.sides import SIDES, Side
 from lipm_common.throttle import Throttle
 from lipm_common.tick_stats import TickStats
 from lipm_stabilizer.commands import joint_indices
-from lipm_stabilizer.frames import base_pose, footprint
+from lipm_stabilizer.frames import footprint
 from lipm_stabilizer.params import SPECS, StabilizerParams
 from lipm_stabilizer.stabilizer import Output, Stabilizer, StabilizerFaultError
 from lipm_stabilizer.walk_target import Target
@@ -102,13 +101,6 @@ def _header(stamp: tuple[int, int], frame_id: str) -> Header:
     header = Header(frame_id=frame_id)
     header.stamp.sec, header.stamp.nanosec = stamp
     return header
-
-
-def _transform(pose: pin.SE3) -> Transform:
-    transform = Transform()
-    _set_xyz(transform.translation, pose.translation)
-    _set_xyzw(transform.rotation, pin.Quaternion(pose.rotation).coeffs())
-    return transform
 
 
 def _seconds(stamp) -> float:
@@ -215,7 +207,8 @@ class StabilizerNode(Node):
         self._base = PoseStamped()
         self._odom = Odometry(child_frame_id=p.base_frame)
         self._to_base = TransformStamped(child_frame_id=p.base_frame)
-        self._to_footprint = TransformStamped(child_frame_id=p.footprint_frame)
+        self._to_footprint = TransformStamped(
+            header=Header(frame_id=p.base_frame), child_frame_id=p.footprint_frame)
         self._footprint_frame = p.footprint_frame
         self._zmp = PointStamped()
         self._last_diagnostics: dict = {}
@@ -359,13 +352,14 @@ class StabilizerNode(Node):
         to_base.header = header
         _set_xyz(to_base.transform.translation, out.base_position)
         _set_xyzw(to_base.transform.rotation, out.base_orientation)
-        soles = self._core.stance() if self._footprint_frame else None
-        if soles is None:
+        if not self._footprint_frame:
             return [to_base]
-        under = footprint(base_pose(out.base_position, out.base_orientation), soles)
         to_floor = self._to_footprint
-        to_floor.header = Header(stamp=header.stamp, frame_id=to_base.child_frame_id)
-        to_floor.transform = _transform(under)
+        to_floor.header.stamp = header.stamp
+        t = to_floor.transform
+        translation, rotation = footprint(out.base_position, out.base_orientation, out.floor)
+        t.translation.x, t.translation.y, t.translation.z = translation
+        t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w = rotation
         return [to_base, to_floor]
 
     def _publish_stance(self) -> None:
