@@ -1,5 +1,6 @@
 # Source this file (bash) to use the workspace: `source scripts/env.sh`.
 # It activates .venv, puts the ROS 2 Jazzy of the set-up on the paths (system or wheels),
+# adds pip's cmeel prefix (Pinocchio's CMake configs) to CMAKE_PREFIX_PATH,
 # sources install/setup.bash and puts every node executable (install/<pkg>/lib/<pkg>/) on PATH,
 # so `walk_generator` runs by name as `ros2 run lipm_walk_gen walk_generator` would.
 # With --no-install it stops before install/ (used by setup.sh before the first build).
@@ -19,6 +20,14 @@ else
     export AMENT_PREFIX_PATH="$VIRTUAL_ENV${AMENT_PREFIX_PATH:+:$AMENT_PREFIX_PATH}"
     export CMAKE_PREFIX_PATH="$VIRTUAL_ENV${CMAKE_PREFIX_PATH:+:$CMAKE_PREFIX_PATH}"
   fi
+  # pip's Pinocchio (pin) and its C++ dependencies live in the cmeel prefix of the venv's site
+  # directories: put its CMake configs on CMAKE_PREFIX_PATH for lipm_stabilizer's kernels.
+  if _lipm_cmeel=$(python -m cmeel cmake 2>/dev/null) && [ -n "$_lipm_cmeel" ]; then
+    case ":${CMAKE_PREFIX_PATH:-}:" in
+      *":$_lipm_cmeel:"*) ;;
+      *) export CMAKE_PREFIX_PATH="$_lipm_cmeel${CMAKE_PREFIX_PATH:+:$CMAKE_PREFIX_PATH}" ;;
+    esac
+  fi
   if [ "${1:-}" != "--no-install" ] && [ -f "$_lipm_repo/install/setup.bash" ]; then
     source "$_lipm_repo/install/setup.bash"
     for _lipm_bin in "$_lipm_repo"/install/*/lib/lipm_*; do
@@ -28,4 +37,4 @@ else
   fi
 fi
 [ -n "$_lipm_nounset" ] && set -u
-unset _lipm_repo _lipm_nounset _lipm_bin
+unset _lipm_repo _lipm_nounset _lipm_bin _lipm_cmeel

@@ -7,9 +7,15 @@
   <maintainer email="lipm-walk@example.com">lipm walk team</maintainer>
   <license>Apache-2.0</license>
 
-  <!-- the compiled kernels (cpp/): built against Pinocchio's C++ API -->
+  <buildtool_depend>ament_cmake</buildtool_depend>
+  <buildtool_depend>ament_cmake_python</buildtool_depend>
+
+  <!-- the compiled kernels (cpp/): built against Pinocchio's C++ API through the CMake targets
+       of pinocchio, eigenpy and Boost.Python -->
   <build_depend>pinocchio</build_depend>
+  <build_depend>eigenpy</build_depend>
   <build_depend>eigen</build_depend>
+  <build_depend>boost</build_depend>
   <build_depend>python3-dev</build_depend>
   <build_depend>python3-numpy</build_depend>
 
@@ -31,6 +37,6 @@
   <test_depend>python3-pytest</test_depend>
 
   <export>
-    <build_type>ament_python</build_type>
+    <build_type>ament_cmake</build_type>
   </export>
 </package>

@@ -1,6 +1,7 @@
-"""Each executable is a real ament_python console script that behaves as a ROS 2 node should:
-it appears in the graph under its node name, refuses an invalid parameter with a reason and a
-non-zero exit, and stops on SIGINT and SIGTERM with exit code 0 and no traceback."""
+"""Each executable is a real installed console script (a setup.cfg entry point) that behaves as
+a ROS 2 node should: it appears in the graph under its node name, refuses an invalid parameter
+with a reason and a non-zero exit, and stops on SIGINT and SIGTERM with exit code 0 and no
+traceback."""
 
 from __future__ import annotations
 

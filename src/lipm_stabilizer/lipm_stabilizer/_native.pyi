@@ -1,4 +1,4 @@
-"""Type stub of the compiled kernels (``cpp/``, built by setup.py as lipm_stabilizer._native)."""
+"""Type stub of the compiled kernels (``cpp/``, built by CMakeLists.txt as ``_native``)."""
 
 import numpy as np
 import pinocchio as pin
