@@ -8,7 +8,8 @@
 #        (requirements-ros.txt) and the rest, all at the exact versions of constraints.txt.
 #   2. Repairs the wheels' exported CMake files (see repair_wheel_cmake_exports).
 #   3. colcon build of src/ (and interfaces/ where no tf2_msgs is installed) into build/ and
-#      install/.
+#      install/; CMake finds pip's Pinocchio (pin) through the cmeel prefix that scripts/env.sh
+#      puts on CMAKE_PREFIX_PATH.
 # It writes only inside the repository (and .venv in it).
 set -euo pipefail
 
@@ -76,6 +77,23 @@ else
 fi
 
 [ "$MODE" = ros-wheels ] && repair_wheel_cmake_exports
+
+# A package that became ament_cmake (lipm_stabilizer, once ament_python) keeps the build and
+# install directories of its former build type: start those afresh, so that nothing stale
+# (hooks, egg-info files) is left in install/.
+drop_stale_build_dirs() {
+  local xml pkg
+  for xml in "$REPO"/src/*/package.xml; do
+    pkg=$(basename "$(dirname "$xml")")
+    grep -q '<build_type>ament_cmake</build_type>' "$xml" || continue
+    # colcon writes this file in the build directory of a Python (setup.py) build only
+    if [ -f "$REPO/build/$pkg/colcon_command_prefix_setup_py.sh" ]; then
+      say "$pkg is now an ament_cmake package: removing its old build/$pkg and install/$pkg"
+      rm -rf "${REPO:?}/build/$pkg" "${REPO:?}/install/$pkg"
+    fi
+  done
+}
+drop_stale_build_dirs
 
 # shellcheck source=env.sh
 source "$REPO/scripts/env.sh" --no-install
