@@ -2,8 +2,9 @@
 
 - Core tests import the packages straight from ``src/`` so they run without a ROS install.
   One part exists only in the build: lipm_stabilizer's compiled kernels (``_native``, from
-  ``src/lipm_stabilizer/cpp``), found in ``install/`` (``make test`` builds first) while its
-  Python modules still come from ``src/``.
+  ``src/lipm_stabilizer/cpp``), found in ``install/`` (``make test`` builds first), or in the
+  install base that ``LIPM_INSTALL_BASE`` names (``scripts/check_pinocchio.sh``'s builds against
+  other Pinocchio versions), while its Python modules still come from ``src/``.
 - Tiers: every test module is marked ``unit`` (no ROS graph, no simulator; ``make test-unit``),
   ``ros`` (starts nodes or talks through DDS) and/or ``sim`` (runs the MuJoCo simulation);
   a test without a tier, or ``unit`` with another, is a collection error. launch_testing's
@@ -37,8 +38,9 @@ for _pkg in PACKAGES:
 
 import lipm_stabilizer  # noqa: E402  (from src/, as put first on sys.path above)
 
+INSTALL_BASE = Path(os.environ.get("LIPM_INSTALL_BASE") or REPO / "install")
 lipm_stabilizer.__path__.extend(
-    str(p) for p in REPO.glob("install/lipm_stabilizer/lib/python*/site-packages/lipm_stabilizer")
+    str(p) for p in INSTALL_BASE.glob("lipm_stabilizer/lib/python*/site-packages/lipm_stabilizer")
 )
 
 from lipm_bringup.dds import localhost_env  # noqa: E402
