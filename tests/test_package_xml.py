@@ -25,8 +25,8 @@ DEPENDS = ("depend", "build_depend", "buildtool_depend", "exec_depend", "test_de
 
 ROSDEP_KEYS = {
     # system keys (base.yaml, python.yaml)
-    "eigen", "python3-dev", "python3-numpy", "python3-yaml", "python3-matplotlib",
-    "python3-scipy", "python3-pytest", "python3-hypothesis",
+    "eigen", "libboost-python-dev", "python3-dev", "python3-numpy", "python3-yaml",
+    "python3-matplotlib", "python3-scipy", "python3-pytest", "python3-hypothesis",
     # released into Jazzy (distribution.yaml)
     "pinocchio", "eigenpy", "rclpy", "ament_cmake", "ament_cmake_python", "ament_index_python",
     "rosidl_default_generators", "rosidl_default_runtime", "builtin_interfaces",

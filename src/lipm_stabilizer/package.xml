@@ -15,7 +15,7 @@
   <build_depend>pinocchio</build_depend>
   <build_depend>eigenpy</build_depend>
   <build_depend>eigen</build_depend>
-  <build_depend>boost</build_depend>
+  <build_depend>libboost-python-dev</build_depend>
   <build_depend>python3-dev</build_depend>
   <build_depend>python3-numpy</build_depend>
 
