@@ -242,7 +242,9 @@ def test_without_a_stance_the_pattern_starts_at_the_origin(ros, nodes):
         PoseArray, "stance", QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
     )
     stance.publish(_stance("map", (2.0, 0.1, 0.0), (2.0, -0.1, 0.0)))  # not the walk's frame
-    targets, proc = _start(ros, nodes, "stance_wait:=3.0")
+    # long enough for discovery to deliver it: with 3 s, about one run in six here ended the
+    # wait before the stance arrived
+    targets, proc = _start(ros, nodes, "stance_wait:=6.0")
     first = targets.messages[0]
     assert (first.com.x, first.com.y) == pytest.approx((0.0, 0.0), abs=1e-12)
     assert "ignored a stance" in proc.output()
