@@ -21,8 +21,12 @@ else
     export CMAKE_PREFIX_PATH="$VIRTUAL_ENV${CMAKE_PREFIX_PATH:+:$CMAKE_PREFIX_PATH}"
   fi
   # pip's Pinocchio (pin) and its C++ dependencies live in the cmeel prefix of the venv's site
-  # directories: put its CMake configs on CMAKE_PREFIX_PATH for lipm_stabilizer's kernels.
-  if _lipm_cmeel=$(python -m cmeel cmake 2>/dev/null) && [ -n "$_lipm_cmeel" ]; then
+  # directories: put its CMake configs on CMAKE_PREFIX_PATH for lipm_stabilizer's kernels, but
+  # only when Python imports that Pinocchio (not a system ROS's, earlier on PYTHONPATH): the
+  # kernels must be built against the pinocchio module they are given models by.
+  if _lipm_cmeel=$(python -m cmeel cmake 2>/dev/null) && [ -n "$_lipm_cmeel" ] \
+     && python -c 'import importlib.util as u, sys; s = u.find_spec("pinocchio")
+sys.exit(not (s and s.origin and s.origin.startswith(sys.argv[1])))' "$_lipm_cmeel" 2>/dev/null; then
     case ":${CMAKE_PREFIX_PATH:-}:" in
       *":$_lipm_cmeel:"*) ;;
       *) export CMAKE_PREFIX_PATH="$_lipm_cmeel${CMAKE_PREFIX_PATH:+:$CMAKE_PREFIX_PATH}" ;;

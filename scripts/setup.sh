@@ -100,11 +100,16 @@ source "$REPO/scripts/env.sh" --no-install
 cd "$REPO"
 mkdir -p "$REPO/log"
 # The pip-only set-up has no tf2_msgs (the type of /tf): build interfaces/tf2_msgs, the upstream
-# definition of its TFMessage, unless another tf2_msgs is installed (then keep ours only if it
-# was built before, to keep it current).
+# definition of its TFMessage, unless another tf2_msgs is installed. If one has been installed
+# since (the ROS 2 development tools), drop ours: it would hide that one's services and actions.
 BASE_PATHS=(src)
-if [ "$MODE" = ros-wheels ] && { [ ! -f "$VENV/share/tf2_msgs/package.xml" ] || [ -d "$REPO/install/tf2_msgs" ]; }; then
-  BASE_PATHS+=(interfaces/tf2_msgs)  # interfaces/COLCON_IGNORE keeps a ROS workspace out
+if [ "$MODE" = ros-wheels ]; then
+  if [ ! -f "$VENV/share/tf2_msgs/package.xml" ]; then
+    BASE_PATHS+=(interfaces/tf2_msgs)  # interfaces/COLCON_IGNORE keeps a ROS workspace out
+  elif [ -d "$REPO/install/tf2_msgs" ]; then
+    say "a tf2_msgs is installed in .venv: removing the stand-in interfaces/tf2_msgs build"
+    rm -rf "$REPO/build/tf2_msgs" "$REPO/install/tf2_msgs"
+  fi
 fi
 say "colcon build"
 colcon --log-base "$REPO/log" build --base-paths "${BASE_PATHS[@]}" --build-base build --install-base install \

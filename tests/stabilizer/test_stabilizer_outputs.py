@@ -71,12 +71,18 @@ def test_tf_and_odometry_are_the_commanded_base(ros, nodes):
         f"{len(tf)} tf, {len(odom)} odom, {len(base)} base_pose, {len(joints)} joint_states "
         f"of {len(targets)}\n{proc.output()}")
 
-    # one /tf message per joint state, at its stamp: odom -> base_link -> base_footprint
-    assert [_stamp(m.transforms[0]) for m in tf.messages] == [
-        _stamp(m) for m in joints.messages]
-    poses = {_stamp(m): _pose(m.pose.position, m.pose.orientation) for m in base.messages}
+    # The node publishes /tf, odom and base_pose once it sees a listener, which may be a few
+    # targets late: from the first stamp all of them carry on, one /tf message per joint state.
+    start = max(_stamp(received.messages[0]) if received is not tf else
+                _stamp(tf.messages[0].transforms[0]) for received in (tf, odom, base, joints))
+    assert start <= _stamp(targets[20])
+    tf_messages = [m for m in tf.messages if _stamp(m.transforms[0]) >= start]
+    assert [_stamp(m.transforms[0]) for m in tf_messages] == [
+        _stamp(m) for m in joints.messages if _stamp(m) >= start]
+    poses = {_stamp(m): _pose(m.pose.position, m.pose.orientation) for m in base.messages
+             if _stamp(m) >= start}
     worst = 0.0
-    for msg in tf.messages:
+    for msg in tf_messages:
         to_base, to_floor = msg.transforms
         assert (to_base.header.frame_id, to_base.child_frame_id) == ("odom", "base_link")
         assert (to_floor.header.frame_id, to_floor.child_frame_id) == ("base_link",
@@ -93,7 +99,7 @@ def test_tf_and_odometry_are_the_commanded_base(ros, nodes):
     assert worst < 1e-9
 
     # Odometry: the base pose, and a twist (base frame) that carries each pose to the next
-    by_stamp = {_stamp(m): m for m in odom.messages}
+    by_stamp = {_stamp(m): m for m in odom.messages if _stamp(m) >= start}
     stamps = sorted(by_stamp)
     assert stamps == sorted(poses)
     moved = worst_twist = 0.0
@@ -131,50 +137,68 @@ LEG_ORDER = [f"leg_{side}_{i}_joint" for side in ("right", "left") for i in rang
 def test_every_command_interface_carries_the_joint_states_values(ros, nodes):
     state = ros.subscribe(JointState, "js_joint_states")
     trajectory = ros.subscribe(JointTrajectory, "jt_joint_trajectory")
+    with_efforts = ros.subscribe(JointTrajectory, "jt_joint_trajectory_efforts")
     positions = ros.subscribe(Float64MultiArray, "fc_forward_command")
     efforts = ros.subscribe(Float64MultiArray, "fc_forward_command_effort")
+    order = f"joints:={LEG_ORDER!r}"
     procs = [
         _start_pair(nodes, "joint_states", []),
         _start_pair(nodes, "joint_trajectory", LEG_ORDER),
         _start_pair(nodes, "forward_command", LEG_ORDER),
         nodes.start("lipm_stabilizer", "stabilizer", ros_args=(
+            "-r", "__node:=stab_efforts", "-p", "command_interface:=joint_trajectory",
+            "-p", "trajectory_efforts:=true", "-p", order,
+            "-r", "joint_trajectory:=jt_joint_trajectory_efforts", "-r", "stance:=stance_e")),
+        nodes.start("lipm_stabilizer", "stabilizer", ros_args=(
             "-r", "__node:=stab_effort", "-p", "command_interface:=forward_command",
-            "-p", "forward_command_interface:=effort", "-p", f"joints:={LEG_ORDER!r}",
-            "-r", "commands:=fc_forward_command_effort", "-r", "joint_states:=js_effort",
-            "-r", "stance:=stance_effort")),
+            "-p", "forward_command_interface:=effort", "-p", order,
+            "-r", "commands:=fc_forward_command_effort", "-r", "stance:=stance_f")),
     ]
     pub = ros.publisher(WalkTarget, "walk_target", depth=400)
     log = lambda: "\n".join(p.output() for p in procs)  # noqa: E731
-    assert ros.wait_for(lambda: pub.get_subscription_count() >= 4, timeout=60.0), log()
+    assert ros.wait_for(lambda: pub.get_subscription_count() >= len(procs), timeout=90.0), log()
     ros.spin_for(1.0)
     targets = _targets(200)
     _feed(ros, pub, targets)
-    everything = (state, trajectory, positions, efforts)
+    everything = (state, trajectory, with_efforts, positions, efforts)
     assert ros.wait_for(lambda: min(map(len, everything)) >= len(targets)), (
         [len(r) for r in everything], log())
-    assert [_stamp(m) for m in trajectory.messages] == [_stamp(m) for m in targets]
+    # Float64MultiArray has no stamp: each node's outputs are in target order, one per target,
+    # so the k-th last of every stream is the k-th last target's (a writer's first samples may
+    # go before its reader matched).
+    count = min(map(len, everything))
+    assert count >= len(targets) - 20
+    stamps = [_stamp(m) for m in targets][-count:]
+    for received in (state, trajectory, with_efforts):
+        assert [_stamp(m) for m in received.messages][-count:] == stamps
 
     names = state.messages[0].name
     chosen = [names.index(j) for j in LEG_ORDER]
-    q = np.array([m.position for m in state.messages])[:, chosen]
-    v = np.array([m.velocity for m in state.messages])[:, chosen]
-    tau = np.array([m.effort for m in state.messages])[:, chosen]
+    last = slice(-count, None)
+    q = np.array([m.position for m in state.messages[last]])[:, chosen]
+    v = np.array([m.velocity for m in state.messages[last]])[:, chosen]
+    tau = np.array([m.effort for m in state.messages[last]])[:, chosen]
     assert np.ptp(q, axis=0).max() > 0.05 and np.abs(tau).max() > 1.0  # the legs worked
-    for m in trajectory.messages:
+    for m in trajectory.messages + with_efforts.messages:
         assert m.joint_names == LEG_ORDER and len(m.points) == 1
         assert (m.points[0].time_from_start.sec, m.points[0].time_from_start.nanosec) == (
             0, 10_000_000)
-    point = [m.points[0] for m in trajectory.messages]
+    point = [m.points[0] for m in trajectory.messages[last]]
     assert np.array_equal([p.positions for p in point], q)
     assert np.array_equal([p.velocities for p in point], v)
-    assert np.array_equal([p.effort for p in point], tau)
-    assert np.array_equal([m.data for m in positions.messages], q)
-    assert np.array_equal([m.data for m in efforts.messages], tau)
+    assert all(len(p.effort) == 0 for p in point)  # a position controller refuses efforts
+    assert np.array_equal([m.points[0].effort for m in with_efforts.messages[last]], tau)
+    assert np.array_equal([m.data for m in positions.messages[last]], q)
+    assert np.array_equal([m.data for m in efforts.messages[last]], tau)
 
 
-def test_a_joint_the_model_lacks_stops_the_node_naming_it(nodes):
-    proc = nodes.start("lipm_stabilizer", "stabilizer", ros_args=(
-        "-p", "command_interface:=forward_command",
-        "-p", "joints:=['leg_left_1_joint', 'arm_left_9_joint']"))
+def test_a_joint_the_model_lacks_stops_the_node_naming_it(ros, nodes):
+    joints = ("-p", "joints:=['leg_left_1_joint', 'arm_left_9_joint']")
+    proc = nodes.start("lipm_stabilizer", "stabilizer",
+                       ros_args=("-p", "command_interface:=forward_command", *joints))
+    # a JointState names every joint itself: the controllers' list does not concern it
+    unused = nodes.start("lipm_stabilizer", "stabilizer", ros_args=("-r", "__node:=js", *joints))
     assert proc.wait(60.0) not in (None, 0), proc.output()
     assert "the robot model has no joint 'arm_left_9_joint'" in proc.output()
+    assert ros.wait_for_publisher("joint_states", timeout=30.0), unused.output()
+    assert unused.popen.poll() is None, unused.output()

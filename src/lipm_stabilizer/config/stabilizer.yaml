@@ -47,6 +47,7 @@ stabilizer:
     forward_command_interface: position  # what forward_command sends: the joints' positions or their efforts (the controller's interface_name)
     joints: []  # joint_trajectory / forward_command joints, in the controller's order ([] = every actuated joint, in the model's order); a name the model lacks stops the node
     trajectory_time_from_start: 0.01  # time_from_start of the JointTrajectory's point after its stamp, the target's [s] (joint_trajectory_controller refuses a trajectory that ends in the past)
+    trajectory_efforts: false  # fill the JointTrajectory point's efforts (only for a joint_trajectory_controller that commands efforts: it refuses a trajectory with efforts otherwise)
     publish_tf: true  # publish odom -> base_frame (and base_footprint) on /tf from the commanded base pose (false where a state estimator publishes it)
     base_frame: base_link  # child frame of the base pose on /tf and odom: the model's root link (REP-120)
     footprint_frame: base_footprint  # REP-120 frame on the floor under base_frame, its yaw, published as base_frame's child ('' = none)

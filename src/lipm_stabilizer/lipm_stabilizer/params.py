@@ -67,6 +67,14 @@ OUTPUT_SPECS: tuple[ParamSpec, ...] = (
         "(joint_trajectory_controller refuses a trajectory that ends in the past)",
         low=0.0,
         high=1.0,
+        low_open=True,
+    ),
+    ParamSpec(
+        "trajectory_efforts",
+        False,
+        "fill the JointTrajectory point's efforts (only for a joint_trajectory_controller that "
+        "commands efforts: it refuses a trajectory with efforts otherwise)",
+        read_only=True,
     ),
     ParamSpec(
         "publish_tf",
@@ -419,6 +427,7 @@ class StabilizerParams:
     forward_command_interface: str
     joints: list[str]
     trajectory_time_from_start: float
+    trajectory_efforts: bool
     publish_tf: bool
     base_frame: str
     footprint_frame: str

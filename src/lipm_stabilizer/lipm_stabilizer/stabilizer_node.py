@@ -158,12 +158,13 @@ class StabilizerNode(Node):
             raise ParameterError(f"cannot load the robot: {err}") from None
         p = self._binding.params
         robot = self._core.robot
-        try:
-            self._command_joints = joint_indices(robot.joint_names, p.joints)
+        self._interface = p.command_interface
+        try:  # joints is the controllers' list: a JointState names every joint itself
+            self._command_joints = joint_indices(
+                robot.joint_names, p.joints if self._interface != "joint_states" else [])
         except ValueError as err:
             raise ParameterError(str(err)) from None
         qos = QoSProfile(depth=10)
-        self._interface = p.command_interface
         self._pub_command = self.create_publisher(
             *{"joint_states": (JointState, "joint_states"),
               "joint_trajectory": (JointTrajectory, "joint_trajectory"),
@@ -202,6 +203,7 @@ class StabilizerNode(Node):
         names = [robot.joint_names[i] for i in self._command_joints]
         self._trajectory = JointTrajectory(joint_names=names, points=[JointTrajectoryPoint(
             time_from_start=Duration(seconds=p.trajectory_time_from_start).to_msg())])
+        self._trajectory_efforts = p.trajectory_efforts
         self._forward = Float64MultiArray()
         self._forward_efforts = p.forward_command_interface == "effort"
         self._base = PoseStamped()
@@ -320,8 +322,9 @@ class StabilizerNode(Node):
             trajectory = self._trajectory
             trajectory.header = header
             point = trajectory.points[0]
-            point.positions, point.velocities, point.effort = (
-                _doubles(out.q[chosen]), _doubles(out.v[chosen]), _doubles(out.tau[chosen]))
+            point.positions, point.velocities = _doubles(out.q[chosen]), _doubles(out.v[chosen])
+            if self._trajectory_efforts:
+                point.effort = _doubles(out.tau[chosen])
             self._pub_command.publish(trajectory)
         else:
             self._forward.data = _doubles((out.tau if self._forward_efforts else out.q)[chosen])
