@@ -9,7 +9,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from lipm_stabilizer.commands import joint_indices
-from lipm_stabilizer.frames import base_pose, footprint, heading
+from lipm_stabilizer.frames import footprint, heading
 
 pytestmark = pytest.mark.unit
 
@@ -40,13 +40,6 @@ def test_footprint_lies_on_the_lower_sole_under_the_base_with_its_heading(
 def test_heading_is_the_yaw_of_a_level_rotation(yaw: float) -> None:
     assert heading(pin.Quaternion(pin.utils.rpyToMatrix(0.0, 0.0, yaw)).coeffs()) == (
         pytest.approx(yaw, abs=1e-12))
-
-
-def test_base_pose_reads_quaternions_x_y_z_w() -> None:
-    half = np.sqrt(0.5)
-    pose = base_pose(np.array([1.0, 2.0, 3.0]), np.array([0.0, 0.0, half, half]))
-    assert np.allclose(pose.rotation @ [1.0, 0.0, 0.0], [0.0, 1.0, 0.0])
-    assert np.allclose(pose.translation, [1.0, 2.0, 3.0])
 
 
 MODEL = ["leg_left_1_joint", "leg_left_2_joint", "leg_right_1_joint", "torso_1_joint"]

@@ -20,7 +20,6 @@ from stabilizer_walks import (
 
 from lipm_common.sides import Side, Support
 from lipm_stabilizer.feedforward import FeedForward, left_share
-from lipm_stabilizer.frames import base_pose
 from lipm_stabilizer.params import SPECS, StabilizerParams
 from lipm_stabilizer.stabilizer import Output, Stabilizer
 from lipm_stabilizer.stepping import StepAdjustment, capture_point_error
@@ -554,7 +553,8 @@ def test_base_velocity_is_the_base_motion_since_the_last_output() -> None:
     worst_twist = worst_position = 0.0
     for prev, cur, t0, t1 in zip(outputs, outputs[1:], targets, targets[1:], strict=False):
         dt = t1.stamp - t0.stamp
-        m0, m1 = (base_pose(o.base_position, o.base_orientation) for o in (prev, cur))
+        m0, m1 = (pin.XYZQUATToSE3(np.r_[o.base_position, o.base_orientation])
+                  for o in (prev, cur))
         moved = m0 * pin.exp6(pin.Motion(cur.base_velocity * dt))
         worst_twist = max(worst_twist, np.abs(pin.log6(moved.actInv(m1)).vector).max())
         world = m0.rotation @ cur.base_velocity[:3]

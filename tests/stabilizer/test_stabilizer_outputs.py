@@ -41,7 +41,9 @@ def _targets(count: int) -> list[WalkTarget]:
 
 
 def _stamp(msg) -> int:
-    return msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+    """[ns] of a message's header (a TFMessage's: its first transform's)."""
+    header = msg.transforms[0].header if isinstance(msg, TFMessage) else msg.header
+    return header.stamp.sec * 1_000_000_000 + header.stamp.nanosec
 
 
 def _pose(p, q) -> pin.SE3:
@@ -73,11 +75,10 @@ def test_tf_and_odometry_are_the_commanded_base(ros, nodes):
 
     # The node publishes /tf, odom and base_pose once it sees a listener, which may be a few
     # targets late: from the first stamp all of them carry on, one /tf message per joint state.
-    start = max(_stamp(received.messages[0]) if received is not tf else
-                _stamp(tf.messages[0].transforms[0]) for received in (tf, odom, base, joints))
+    start = max(_stamp(received.messages[0]) for received in (tf, odom, base, joints))
     assert start <= _stamp(targets[20])
-    tf_messages = [m for m in tf.messages if _stamp(m.transforms[0]) >= start]
-    assert [_stamp(m.transforms[0]) for m in tf_messages] == [
+    tf_messages = [m for m in tf.messages if _stamp(m) >= start]
+    assert [_stamp(m) for m in tf_messages] == [
         _stamp(m) for m in joints.messages if _stamp(m) >= start]
     poses = {_stamp(m): _pose(m.pose.position, m.pose.orientation) for m in base.messages
              if _stamp(m) >= start}

@@ -11,19 +11,12 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import pinocchio as pin
 
 
 def heading(quat_xyzw: np.ndarray) -> float:
     """Yaw of the x axis of a unit quaternion x, y, z, w, projected on the ground."""
     x, y, z, w = quat_xyzw.tolist()
     return math.atan2(2.0 * (x * y + z * w), 1.0 - 2.0 * (y * y + z * z))
-
-
-def base_pose(position: np.ndarray, orientation: np.ndarray) -> pin.SE3:
-    """The base as an SE3 of odom from a position and a unit quaternion x, y, z, w."""
-    return pin.SE3(pin.Quaternion(np.asarray(orientation, dtype=float)).matrix(),
-                   np.asarray(position, dtype=float))
 
 
 def footprint(

@@ -291,11 +291,30 @@ class StabilizerNode(Node):
             return
         if out.fault and self._throttle.ready("fault"):
             self.get_logger().error(f"tick failed, holding the last good posture: {out.fault}")
-        header = _header(stamp, frame_id)
-        self._publish_command(out, stamp, header)
-        self._publish_base(out, header)
+        # the outputs besides the command cost the tick only while someone listens to them
+        base, odom = (p.get_subscription_count() > 0 for p in (self._pub_base, self._pub_odom))
+        tf = self._pub_tf if self._pub_tf and self._pub_tf.get_subscription_count() > 0 else None
         measured_zmp = out.measured_zmp
-        if measured_zmp is not None and self._pub_zmp.get_subscription_count() > 0:
+        if measured_zmp is not None and self._pub_zmp.get_subscription_count() == 0:
+            measured_zmp = None
+        header = None  # the raw JointState needs none
+        if not self._raw_joints or base or odom or tf or measured_zmp is not None:
+            header = _header(stamp, frame_id)
+        if self._raw_joints:
+            self._pub_command.publish(self._writer.write(stamp, frame_id, out.q, out.v, out.tau))
+        else:
+            self._publish_command(out, header)
+        if base:
+            msg = self._base
+            msg.header = header
+            _set_xyz(msg.pose.position, out.base_position)
+            _set_xyzw(msg.pose.orientation, out.base_orientation)
+            self._pub_base.publish(msg)
+        if odom:
+            self._publish_odometry(out, header)
+        if tf:
+            tf.publish(TFMessage(transforms=self._transforms(out, header)))
+        if measured_zmp is not None:
             zmp = self._zmp
             zmp.header = header
             _set_xyz(zmp.point, measured_zmp)
@@ -304,13 +323,10 @@ class StabilizerNode(Node):
         self._last_stamp = (stamp, frame_id)
         self._stats.tick(arrival, time.perf_counter() - began)
 
-    def _publish_command(self, out: Output, stamp: tuple[int, int], header: Header) -> None:
-        """The joint command on the configured interface (``command_interface``)."""
+    def _publish_command(self, out: Output, header: Header) -> None:
+        """The joint command as a message, on the configured interface (``command_interface``;
+        the raw JointState is written in ``_on_target``)."""
         if self._interface == "joint_states":
-            if self._raw_joints:
-                self._pub_command.publish(
-                    self._writer.write(stamp, header.frame_id, out.q, out.v, out.tau))
-                return
             joints = self._joints
             joints.header = header
             joints.position, joints.velocity, joints.effort = (
@@ -330,24 +346,14 @@ class StabilizerNode(Node):
             self._forward.data = _doubles((out.tau if self._forward_efforts else out.q)[chosen])
             self._pub_command.publish(self._forward)
 
-    def _publish_base(self, out: Output, header: Header) -> None:
-        """base_pose, odom and /tf, each only while someone listens (they cost the tick)."""
-        if self._pub_base.get_subscription_count() > 0:
-            base = self._base
-            base.header = header
-            _set_xyz(base.pose.position, out.base_position)
-            _set_xyzw(base.pose.orientation, out.base_orientation)
-            self._pub_base.publish(base)
-        if self._pub_odom.get_subscription_count() > 0:
-            odom = self._odom
-            odom.header = header
-            _set_xyz(odom.pose.pose.position, out.base_position)
-            _set_xyzw(odom.pose.pose.orientation, out.base_orientation)
-            _set_xyz(odom.twist.twist.linear, out.base_velocity[:3])
-            _set_xyz(odom.twist.twist.angular, out.base_velocity[3:])
-            self._pub_odom.publish(odom)
-        if self._pub_tf is not None and self._pub_tf.get_subscription_count() > 0:
-            self._pub_tf.publish(TFMessage(transforms=self._transforms(out, header)))
+    def _publish_odometry(self, out: Output, header: Header) -> None:
+        odom = self._odom
+        odom.header = header
+        _set_xyz(odom.pose.pose.position, out.base_position)
+        _set_xyzw(odom.pose.pose.orientation, out.base_orientation)
+        _set_xyz(odom.twist.twist.linear, out.base_velocity[:3])
+        _set_xyz(odom.twist.twist.angular, out.base_velocity[3:])
+        self._pub_odom.publish(odom)
 
     def _transforms(self, out: Output, header: Header) -> list[TransformStamped]:
         """odom -> base_frame, and base_frame -> footprint_frame when there is one."""
