@@ -101,6 +101,12 @@ class Received:
 
     messages: list[Any] = field(default_factory=list)
     arrivals: list[float] = field(default_factory=list)
+    subscription: Any = None
+
+    def matched(self) -> int:
+        """How many publishers this subscription has matched (discovery is per direction: the
+        graph may show a publisher whose samples do not reach us yet)."""
+        return self.subscription.get_publisher_count()
 
     def __len__(self) -> int:
         return len(self.messages)
@@ -144,7 +150,8 @@ class RosProbe:
             received.messages.append(msg)
             received.arrivals.append(time.monotonic())
 
-        self.node.create_subscription(msg_type, topic, on_message, QoSProfile(depth=depth))
+        received.subscription = self.node.create_subscription(
+            msg_type, topic, on_message, QoSProfile(depth=depth))
         return received
 
     def publisher(self, msg_type: Any, topic: str, depth: int = 10) -> Any:

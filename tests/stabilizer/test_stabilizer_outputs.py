@@ -3,6 +3,7 @@ base (REP-105/120), and the joint command on each ros2_control interface."""
 
 from __future__ import annotations
 
+import signal
 from itertools import pairwise
 
 import numpy as np
@@ -119,78 +120,87 @@ def test_tf_and_odometry_are_the_commanded_base(ros, nodes):
     assert moved > 0.1, "the base never moved"
 
 
-def _start_pair(nodes, interface: str, joints: list[str], *extra: str):
-    """A stabilizer named after its interface, its command on a topic of that name."""
-    ros_args = ["-r", f"__node:=stab_{interface}", "-p", f"command_interface:={interface}",
-                *(["-p", f"joints:={joints!r}"] if joints else []),
-                "-r", f"joint_states:=js_{interface}",
-                "-r", f"joint_trajectory:=jt_{interface}", "-r", f"commands:=fc_{interface}",
-                "-r", f"stance:=stance_{interface}"]
-    for setting in extra:
-        ros_args += ["-p", setting]
-    return nodes.start("lipm_stabilizer", "stabilizer", ros_args=tuple(ros_args))
-
-
 LEG_ORDER = [f"leg_{side}_{i}_joint" for side in ("right", "left") for i in range(6, 0, -1)]
 """Not the model's order: both legs, right first, ankle to hip."""
 
+INTERFACES = {  # stream: (message, command_interface, its output's topic, extra parameters)
+    "joint_states": (JointState, "joint_states", "joint_states", ()),
+    "trajectory": (JointTrajectory, "joint_trajectory", "joint_trajectory", ()),
+    "with_efforts": (JointTrajectory, "joint_trajectory", "joint_trajectory",
+                     ("trajectory_efforts:=true",)),
+    "positions": (Float64MultiArray, "forward_command", "commands", ()),
+    "efforts": (Float64MultiArray, "forward_command", "commands",
+                ("forward_command_interface:=effort",)),
+}
+ATTEMPTS = 3
+
+
+def _walk_on_every_interface(ros, nodes, targets: list[WalkTarget], attempt: int):
+    """One stabilizer per stream of ``INTERFACES``, all fed ``targets``: the streams, or None
+    when some node's stream is incomplete (its start lost to discovery, see the caller)."""
+    streams, procs = {}, []
+    for name, (msg_type, interface, topic, extra) in INTERFACES.items():
+        own = f"{name}_{attempt}"
+        streams[name] = ros.subscribe(msg_type, own)
+        ros_args = ["-r", f"__node:=stab_{own}", "-r", f"walk_target:=walk_target_{attempt}",
+                    "-r", f"{topic}:={own}", "-r", f"stance:=stance_{own}",
+                    "-p", f"command_interface:={interface}"]
+        if interface != "joint_states":
+            ros_args += ["-p", f"joints:={LEG_ORDER!r}"]
+        for setting in extra:
+            ros_args += ["-p", setting]
+        procs.append(nodes.start("lipm_stabilizer", "stabilizer", ros_args=tuple(ros_args)))
+    pub = ros.publisher(WalkTarget, f"walk_target_{attempt}", depth=len(targets))
+    log = lambda: "\n".join(p.output() for p in procs)  # noqa: E731
+    assert ros.wait_for(lambda: pub.get_subscription_count() >= len(procs) and all(
+        s.matched() for s in streams.values()), timeout=90.0), log()
+    ros.spin_for(1.0)
+    _feed(ros, pub, targets)
+    complete = ros.wait_for(lambda: all(len(s) >= len(targets) for s in streams.values()))
+    for proc in procs:
+        proc.signal(signal.SIGINT)
+    if not complete:
+        for proc in procs:
+            proc.wait(10.0)
+        print(f"attempt {attempt}: {[len(s) for s in streams.values()]} of {len(targets)}\n"
+              f"{log()}")
+        return None
+    return streams
+
 
 def test_every_command_interface_carries_the_joint_states_values(ros, nodes):
-    state = ros.subscribe(JointState, "js_joint_states")
-    trajectory = ros.subscribe(JointTrajectory, "jt_joint_trajectory")
-    with_efforts = ros.subscribe(JointTrajectory, "jt_joint_trajectory_efforts")
-    positions = ros.subscribe(Float64MultiArray, "fc_forward_command")
-    efforts = ros.subscribe(Float64MultiArray, "fc_forward_command_effort")
-    order = f"joints:={LEG_ORDER!r}"
-    procs = [
-        _start_pair(nodes, "joint_states", []),
-        _start_pair(nodes, "joint_trajectory", LEG_ORDER),
-        _start_pair(nodes, "forward_command", LEG_ORDER),
-        nodes.start("lipm_stabilizer", "stabilizer", ros_args=(
-            "-r", "__node:=stab_efforts", "-p", "command_interface:=joint_trajectory",
-            "-p", "trajectory_efforts:=true", "-p", order,
-            "-r", "joint_trajectory:=jt_joint_trajectory_efforts", "-r", "stance:=stance_e")),
-        nodes.start("lipm_stabilizer", "stabilizer", ros_args=(
-            "-r", "__node:=stab_effort", "-p", "command_interface:=forward_command",
-            "-p", "forward_command_interface:=effort", "-p", order,
-            "-r", "commands:=fc_forward_command_effort", "-r", "stance:=stance_f")),
-    ]
-    pub = ros.publisher(WalkTarget, "walk_target", depth=400)
-    log = lambda: "\n".join(p.output() for p in procs)  # noqa: E731
-    assert ros.wait_for(lambda: pub.get_subscription_count() >= len(procs), timeout=90.0), log()
-    ros.spin_for(1.0)
+    # Every stream must hold every target's command for the values to be compared one to one.
+    # Discovery runs per direction: a node's reader may match the walk_target writer seconds
+    # after the writer matched it, and a volatile reader then misses what came before; nothing
+    # outside the node can see that, so an incomplete attempt is run again with new nodes.
     targets = _targets(200)
-    _feed(ros, pub, targets)
-    everything = (state, trajectory, with_efforts, positions, efforts)
-    assert ros.wait_for(lambda: min(map(len, everything)) >= len(targets)), (
-        [len(r) for r in everything], log())
-    # Float64MultiArray has no stamp: each node's outputs are in target order, one per target,
-    # so the k-th last of every stream is the k-th last target's (a writer's first samples may
-    # go before its reader matched).
-    count = min(map(len, everything))
-    assert count >= len(targets) - 20
-    stamps = [_stamp(m) for m in targets][-count:]
-    for received in (state, trajectory, with_efforts):
-        assert [_stamp(m) for m in received.messages][-count:] == stamps
+    for attempt in range(ATTEMPTS):
+        if (streams := _walk_on_every_interface(ros, nodes, targets, attempt)) is not None:
+            break
+    else:
+        pytest.fail(f"no attempt of {ATTEMPTS} delivered every command (see the output)")
+    assert all(len(s) == len(targets) for s in streams.values())
+    stamps = [_stamp(m) for m in targets]
+    for name in ("joint_states", "trajectory", "with_efforts"):
+        assert [_stamp(m) for m in streams[name].messages] == stamps
 
-    names = state.messages[0].name
-    chosen = [names.index(j) for j in LEG_ORDER]
-    last = slice(-count, None)
-    q = np.array([m.position for m in state.messages[last]])[:, chosen]
-    v = np.array([m.velocity for m in state.messages[last]])[:, chosen]
-    tau = np.array([m.effort for m in state.messages[last]])[:, chosen]
+    state = streams["joint_states"].messages
+    chosen = [state[0].name.index(j) for j in LEG_ORDER]
+    q, v, tau = (np.array([getattr(m, field) for m in state])[:, chosen]
+                 for field in ("position", "velocity", "effort"))
     assert np.ptp(q, axis=0).max() > 0.05 and np.abs(tau).max() > 1.0  # the legs worked
-    for m in trajectory.messages + with_efforts.messages:
+    trajectories = streams["trajectory"].messages + streams["with_efforts"].messages
+    for m in trajectories:
         assert m.joint_names == LEG_ORDER and len(m.points) == 1
         assert (m.points[0].time_from_start.sec, m.points[0].time_from_start.nanosec) == (
             0, 10_000_000)
-    point = [m.points[0] for m in trajectory.messages[last]]
+    point = [m.points[0] for m in streams["trajectory"].messages]
     assert np.array_equal([p.positions for p in point], q)
     assert np.array_equal([p.velocities for p in point], v)
     assert all(len(p.effort) == 0 for p in point)  # a position controller refuses efforts
-    assert np.array_equal([m.points[0].effort for m in with_efforts.messages[last]], tau)
-    assert np.array_equal([m.data for m in positions.messages[last]], q)
-    assert np.array_equal([m.data for m in efforts.messages[last]], tau)
+    assert np.array_equal([m.points[0].effort for m in streams["with_efforts"].messages], tau)
+    assert np.array_equal([m.data for m in streams["positions"].messages], q)
+    assert np.array_equal([m.data for m in streams["efforts"].messages], tau)
 
 
 def test_a_joint_the_model_lacks_stops_the_node_naming_it(ros, nodes):
