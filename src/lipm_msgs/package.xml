@@ -3,7 +3,7 @@
 <package format="3">
   <name>lipm_msgs</name>
   <version>0.1.0</version>
-  <description>Messages of the realtime 3D-LIPM walking node set: step commands, footsteps and the 200 Hz walk target.</description>
+  <description>Messages of the realtime 3D-LIPM walking node set: step commands, footsteps, footstep plans, the 200 Hz walk target and the walk-to-pose action.</description>
   <maintainer email="lipm-walk@example.com">lipm walk team</maintainer>
   <license>Apache-2.0</license>
 
@@ -13,6 +13,7 @@
   <depend>builtin_interfaces</depend>
   <depend>std_msgs</depend>
   <depend>geometry_msgs</depend>
+  <depend>action_msgs</depend>
 
   <exec_depend>rosidl_default_runtime</exec_depend>
 

@@ -19,6 +19,12 @@ point (from full speed a longer last step), then the other foot closes alongside
 final weight shift brings the CoM to rest (``start_stop``): at most three footholds land after
 the request (the one already fixed, capture, closing). Only if the separation rule moved the
 capture foothold does the ZMP move off that ankle, inside the sole, to make up for it.
+
+Plans (``set_plan``): footholds given from outside take the place of the command's from the
+next foothold that is not yet fixed; each lands exactly where planned, the ZMP standing in for
+eq. 17's foothold inside the sole (``footstep_plan``); the last two are the capture and closing
+steps, and the walk comes to rest between them. A command set afterwards drops the rest of the
+plan.
 """
 
 from __future__ import annotations
@@ -32,6 +38,12 @@ import numpy as np
 from lipm_common.sides import Side, Support
 from lipm_common.step_command import STOP, StepCommand
 from lipm_walk_gen.foot_placement import State, StepTiming, foothold, periodic_end_states
+from lipm_walk_gen.footstep_plan import (
+    PlannedStep,
+    check_plan,
+    plan_end_state,
+    zmp_offset,
+)
 from lipm_walk_gen.lipm import PlanarMotion
 from lipm_walk_gen.params import WalkParams
 from lipm_walk_gen.pattern import FootPose, Footstep, PatternSample
@@ -103,6 +115,10 @@ class WalkGenerator:
         self._placed: deque[_Step] = deque(maxlen=HISTORY)
         self._landed = 0
         self._planned: list[_Step] = []
+        self._plan: deque[PlannedStep] = deque()  # given, not yet fixed
+        self._following = False  # a plan owns the walk until it comes to rest
+        self.plan_version = 0
+        """Counts the plans taken (a new plan changes ``footsteps()``)."""
         self._next_footstep: Footstep | None = None
         self._queue: deque[_Phase] = deque()
         self._yaw_knots: deque[tuple[float, float]] = deque([(0.0, 0.5 * (left[2] + right[2]))])
@@ -136,6 +152,7 @@ class WalkGenerator:
         if not is_finite(command):
             self.rejected_commands += 1
             return False
+        self._drop_plan()
         clamped = clamp(command, self.params)
         if (clamped.stride_x, clamped.stride_y, clamped.turn) != (
             command.stride_x, command.stride_y, command.turn
@@ -147,6 +164,51 @@ class WalkGenerator:
             if self.is_at_rest:
                 self._start(self._t)
         return True
+
+    @property
+    def following_plan(self) -> bool:
+        """A plan owns the walk: from ``set_plan`` until the walk is at rest on its last two
+        footholds (or a command took over)."""
+        return self._following
+
+    @property
+    def plan_remaining(self) -> int:
+        """Footholds of the plan still to land (those fixed and those not yet fixed)."""
+        if not self._following:
+            return 0
+        return len(self._plan) + len(self._planned)
+
+    def stance_after_fixed(self) -> tuple[dict[Side, Pose2], Side | None]:
+        """Where the feet stand once the footholds already fixed have landed, and the foot that
+        must land next (None: the walk will be at rest first, either foot may start)."""
+        feet = dict(self._feet)
+        for step in self._planned:
+            feet[step.side] = step.pose
+        last = self._planned[-1] if self._planned else None
+        return feet, None if last is None or last.closing else last.side.other
+
+    def set_plan(self, steps: list[PlannedStep]) -> None:
+        """Walk ``steps`` from the next foothold not yet fixed and come to rest on the last two;
+        an empty plan stops as walk = false does. ``PlanError`` (the walk unchanged) if a
+        foothold cannot be walked (``footstep_plan.check_plan``).
+        """
+        if not steps:
+            self.set_command(STOP)
+            return
+        feet, first_side = self.stance_after_fixed()
+        check_plan(steps, feet, first_side, self.params)
+        self._command = STOP
+        self._plan = deque(steps)
+        self._following = True
+        self.plan_version += 1
+        if self.is_at_rest:
+            self._start(self._t)
+
+    def _drop_plan(self) -> None:
+        if self._following:
+            self._plan.clear()
+            self._following = False
+            self.plan_version += 1
 
     def restarted_with(self, params: WalkParams, t: float) -> WalkGenerator:
         """A generator with new ``params``, at rest where this one stands, its clock at t.
@@ -169,10 +231,13 @@ class WalkGenerator:
 
     def footsteps(self) -> tuple[list[Footstep], list[Footstep]]:
         """(placed footholds oldest first, at most ``HISTORY``; planned ones, next first)."""
-        return (
-            [self._footstep(s) for s in self._placed],
-            [self._footstep(s) for s in self._planned],
-        )
+        planned = [self._footstep(s) for s in self._planned]
+        index = self._landed + len(self._planned)
+        touchdown = self._planned[-1].touchdown if self._planned else self._t
+        for k, step in enumerate(self._plan, start=1):  # landing times as the plan goes on
+            at = touchdown + k * self.params.step_period
+            planned.append(Footstep(index + k - 1, step.side, self._foot_pose(step.pose), at))
+        return [self._footstep(s) for s in self._placed], planned
 
     def sample(self, t: float) -> PatternSample:
         """The pattern at pattern time t (monotonic non-decreasing; ticks may be skipped)."""
@@ -229,12 +294,19 @@ class WalkGenerator:
         return self._desired[1]
 
     def _start(self, t0: float) -> None:
-        """Plan the weight shift and the first single support from rest (walk = true)."""
-        support_side = first_swing_side(self._command).other
-        support = self._feet[support_side]
+        """Plan the weight shift and the first single support from rest (walk = true, or a
+        plan)."""
+        if self._plan:
+            first = self._plan[0]
+            support_side = first.side.other
+            support = self._feet[support_side]
+            desired = plan_end_state(self._feet[first.side], support, first.pose, self.timing)
+        else:
+            support_side = first_swing_side(self._command).other
+            support = self._feet[support_side]
+            desired = self._desired_states()[support_side]
         rest = self._phase.motion
         mid = (rest.x.zmp[0], rest.y.zmp[0])
-        desired = self._desired_states()[support_side]
         shift = start_motion(
             t0, mid, support[2], support[:2], (desired[2], desired[3]), self.timing, self.params
         )
@@ -280,6 +352,9 @@ class WalkGenerator:
                end_com[1] + vel[1] * timing.double_support)
         index = self._landed + len(self._planned)
         mid_support = timing.double_support + 0.5 * timing.single_support
+        if self._plan:
+            self._fix_planned(com, vel, support, index, touchdown)
+            return
         if self._command.walk:
             yaw = support[2] + self._command.turn
             desired = self._desired_states()[side]
@@ -294,14 +369,41 @@ class WalkGenerator:
         sign = closing.sign
         xy = capture_foothold(com, vel, yaw, sign, timing, params.step_width)
         capture = keep_clear(support, (xy[0], xy[1], yaw), side, params)
-        offset = capture_zmp_offset(com, vel, capture, sign, timing, params)
         width = params.step_width * sign
         final = (capture[0] - math.sin(yaw) * width, capture[1] + math.cos(yaw) * width, yaw)
+        offset = capture_zmp_offset(com, vel, capture, _midpoint(capture, final), timing, params)
         self._planned.append(_Step(index, side, capture, touchdown, zmp_offset=offset))
         self._yaw_knots.append((touchdown + mid_support, yaw))
         self._planned.append(
             _Step(index + 1, closing, final, touchdown + params.step_period, closing=True)
         )
+
+    def _fix_planned(
+        self, com: tuple[float, float], vel: tuple[float, float], support: Pose2, index: int,
+        touchdown: float,
+    ) -> None:
+        """Fix the plan's next foothold where it is planned, its ZMP where eq. 17 would put the
+        ankle; with two left, the capture and the closing step (see ``footstep_plan``)."""
+        params, timing = self.params, self.timing
+        step = self._plan.popleft()
+        mid_support = timing.double_support + 0.5 * timing.single_support
+        self._yaw_knots.append((touchdown + mid_support, step.pose[2]))
+        if not self._plan:  # a last foothold alone closes: the rest follows its touch-down
+            self._planned.append(_Step(index, step.side, step.pose, touchdown, closing=True))
+            return
+        if len(self._plan) == 1:
+            last = self._plan.popleft()
+            mid = _midpoint(step.pose, last.pose)
+            offset = capture_zmp_offset(com, vel, step.pose, mid, timing, params)
+            self._planned.append(_Step(index, step.side, step.pose, touchdown, zmp_offset=offset))
+            self._planned.append(_Step(index + 1, last.side, last.pose,
+                                       touchdown + params.step_period, closing=True))
+            return
+        desired = plan_end_state(support, step.pose, self._plan[0].pose, timing)
+        xy = foothold(com, vel, step.pose[2], desired, timing, params.weight_position,
+                      params.weight_velocity)
+        offset = zmp_offset(xy, step.pose, params)
+        self._planned.append(_Step(index, step.side, step.pose, touchdown, zmp_offset=offset))
 
     def _next_phase(self) -> None:
         """Leave the current phase; on a touch-down, land the foot and plan what follows."""
@@ -314,8 +416,10 @@ class WalkGenerator:
         end_t = ending.motion.t0 + ending.motion.duration
         self._phase = self._rest_phase(end_t)
         self._next_footstep = None
-        if self._command.walk:
+        if self._plan or self._command.walk:
             self._start(end_t)
+        else:
+            self._following = False
 
     def _land(self, ending: _Phase) -> None:
         """Touch-down: record the foothold, queue the double support and what follows it."""
@@ -329,8 +433,7 @@ class WalkGenerator:
         t0 = step.touchdown
         com, vel = ending.motion.end_state()
         if step.closing:
-            other = self._feet[step.side.other]
-            mid = (0.5 * (step.pose[0] + other[0]), 0.5 * (step.pose[1] + other[1]))
+            mid = _midpoint(step.pose, self._feet[step.side.other])
             motion = rest_motion(t0, com, vel, mid, step.pose[2], self.timing, self.params)
             self._queue.append(_Phase(motion, Support.DOUBLE))
             self._next_footstep = None
@@ -374,3 +477,7 @@ class WalkGenerator:
     def _idle_footstep(self, t: float) -> Footstep:
         """At rest (or settling) no step is planned: the left foot where it stands, now."""
         return Footstep(self._landed, Side.LEFT, self._foot_poses[Side.LEFT], t)
+
+
+def _midpoint(a: Pose2, b: Pose2) -> tuple[float, float]:
+    return 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])

@@ -228,30 +228,34 @@ def rest_motion(
     return PlanarMotion.from_state(t0, duration, wx, wy, com, velocity, timing.t_c)
 
 
+def clip_to_sole(dx: float, dy: float, yaw: float, params: WalkParams) -> tuple[float, float]:
+    """The offset (dx, dy) from an ankle (world frame, sole heading ``yaw``) kept inside the
+    sole less the margin."""
+    c, s = math.cos(yaw), math.sin(yaw)
+    m = zmp_margin(params)
+    hx, hy = 0.5 * params.foot_length - m, 0.5 * params.foot_width - m
+    lx = min(max(c * dx + s * dy, -hx), hx)
+    ly = min(max(-s * dx + c * dy, -hy), hy)
+    return c * lx - s * ly, s * lx + c * ly
+
+
 def capture_zmp_offset(
     com: tuple[float, float],
     velocity: tuple[float, float],
     foot: tuple[float, float, float],
-    closing_sign: float,
+    midpoint: tuple[float, float],
     timing: StepTiming,
     params: WalkParams,
 ) -> tuple[float, float]:
-    """ZMP offset (world frame) inside the capture foot that still sends xi to the midpoint.
+    """ZMP offset (world frame) inside the capture foot that still sends xi to ``midpoint``.
 
-    When ``capture_foothold`` had to be moved (separation), the ankle no longer does it: with
-    the ZMP held at F + d, xi_end = F + d + e (xi_0 - F - d), e = e^(T_s / T_c), and xi_end = m
-    gives d = (e (xi_0 - F) - (m - F)) / (e - 1), clamped to the sole less the margin (zero when
-    the foothold was not moved).
+    When the capture foothold is not at ``capture_foothold`` (moved for separation, or given by
+    a plan), the ankle no longer does it: with the ZMP held at F + d, xi_end = F + d +
+    e (xi_0 - F - d), e = e^(T_s / T_c), and xi_end = m gives d = (e (xi_0 - F) - (m - F)) /
+    (e - 1), clamped to the sole less the margin (zero where F is the capture foothold).
     """
     x, y, yaw = foot
-    c, s = math.cos(yaw), math.sin(yaw)
     grow = math.exp(timing.single_support / timing.t_c)
-    ex = com[0] + timing.t_c * velocity[0] - x
-    ey = com[1] + timing.t_c * velocity[1] - y
-    lx, ly = c * ex + s * ey, -s * ex + c * ey
-    half_width = 0.5 * params.step_width * closing_sign
-    m = zmp_margin(params)
-    hx, hy = 0.5 * params.foot_length - m, 0.5 * params.foot_width - m
-    dx = min(max(grow * lx / (grow - 1.0), -hx), hx)
-    dy = min(max((grow * ly - half_width) / (grow - 1.0), -hy), hy)
-    return c * dx - s * dy, s * dx + c * dy
+    dx = (grow * (com[0] + timing.t_c * velocity[0] - x) - (midpoint[0] - x)) / (grow - 1.0)
+    dy = (grow * (com[1] + timing.t_c * velocity[1] - y) - (midpoint[1] - y)) / (grow - 1.0)
+    return clip_to_sole(dx, dy, yaw, params)
