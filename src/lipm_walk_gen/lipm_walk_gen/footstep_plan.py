@@ -117,7 +117,10 @@ def plan_end_state(
 
 def zmp_offset(
     eq17: tuple[float, float], foot: Pose2, params: WalkParams
-) -> tuple[float, float]:
+) -> tuple[tuple[float, float], float]:
     """Where the ZMP stays, from the planned ankle ``foot``, to stand in for the eq. 17 foothold
-    ``eq17``: the difference, kept inside the sole (world frame)."""
-    return clip_to_sole(eq17[0] - foot[0], eq17[1] - foot[1], foot[2], params)
+    ``eq17``: the difference, kept inside the sole (world frame); and how far [m] the sole
+    fell short of it."""
+    dx, dy = eq17[0] - foot[0], eq17[1] - foot[1]
+    offset = clip_to_sole(dx, dy, foot[2], params)
+    return offset, math.hypot(dx - offset[0], dy - offset[1])

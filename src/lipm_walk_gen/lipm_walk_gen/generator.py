@@ -66,6 +66,9 @@ from lipm_walk_gen.swing import Pose2, SwingTrajectory
 
 HISTORY = 64
 """How many placed footholds ``footsteps()`` keeps."""
+SHORTFALL = 0.02
+"""[m] How far beyond the sole eq. 17's foothold may be before a planned step is counted in
+``plan_shortfalls``."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -119,6 +122,9 @@ class WalkGenerator:
         self._following = False  # a plan owns the walk until it comes to rest
         self.plan_version = 0
         """Counts the plans taken (a new plan changes ``footsteps()``)."""
+        self.plan_shortfalls = 0
+        """Planned footholds whose sole could not hold the ZMP where eq. 17 wanted it (by more
+        than ``SHORTFALL``): the plan asks more than the CoM can follow."""
         self._next_footstep: Footstep | None = None
         self._queue: deque[_Phase] = deque()
         self._yaw_knots: deque[tuple[float, float]] = deque([(0.0, 0.5 * (left[2] + right[2]))])
@@ -164,6 +170,16 @@ class WalkGenerator:
             if self.is_at_rest:
                 self._start(self._t)
         return True
+
+    @property
+    def footsteps_landed(self) -> int:
+        """Footholds landed since the start (the ``step_index`` of the samples)."""
+        return self._landed
+
+    @property
+    def feet(self) -> dict[Side, Pose2]:
+        """Where each foot stands now (a swinging foot: where it left)."""
+        return dict(self._feet)
 
     @property
     def following_plan(self) -> bool:
@@ -402,7 +418,9 @@ class WalkGenerator:
         desired = plan_end_state(support, step.pose, self._plan[0].pose, timing)
         xy = foothold(com, vel, step.pose[2], desired, timing, params.weight_position,
                       params.weight_velocity)
-        offset = zmp_offset(xy, step.pose, params)
+        offset, shortfall = zmp_offset(xy, step.pose, params)
+        if shortfall > SHORTFALL:
+            self.plan_shortfalls += 1
         self._planned.append(_Step(index, step.side, step.pose, touchdown, zmp_offset=offset))
 
     def _next_phase(self) -> None:

@@ -6,16 +6,23 @@ Pattern time t (seconds since the generator started) becomes a stamp as
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 import numpy as np
 from builtin_interfaces.msg import Time as TimeMsg
 from geometry_msgs.msg import Point, Pose, Quaternion, Vector3
 from lipm_msgs.msg import Footstep as FootstepMsg
-from lipm_msgs.msg import WalkTarget
+from lipm_msgs.msg import FootstepPlan, WalkTarget
 from std_msgs.msg import Header
 
+from lipm_common.sides import Side
+from lipm_walk_gen.footstep_plan import PlanError, PlannedStep
 from lipm_walk_gen.pattern import FootPose, Footstep, PatternSample
+from lipm_walk_gen.rotation import heading
+
+QUATERNION_TOLERANCE = 1e-3
+"""How far from unit length a foothold's quaternion may be."""
 
 Vector = Sequence[float] | np.ndarray
 
@@ -74,3 +81,36 @@ def fill_walk_target(
     _fill_footstep(msg.next_footstep, s.next_footstep, origin_ns)
     return msg
 
+
+
+def yaw_of(q: Quaternion) -> float:
+    """The heading of a unit quaternion; ``ValueError`` if it is not finite or not unit."""
+    values = (q.x, q.y, q.z, q.w)
+    if not all(map(math.isfinite, values)):
+        raise ValueError("orientation not finite")
+    if abs(math.sqrt(sum(v * v for v in values)) - 1.0) > QUATERNION_TOLERANCE:
+        raise ValueError("orientation is not a unit quaternion")
+    return float(heading(np.array(values)))
+
+
+def plan_from_msg(msg: FootstepPlan, frame_id: str, step_period: float) -> list[PlannedStep]:
+    """The footholds of a plan in the walk frame ``frame_id``; ``PlanError`` at the first one
+    that is not a foothold there (the reach is ``footstep_plan.check_plan``'s)."""
+    if msg.header.frame_id != frame_id:
+        raise PlanError(0, f"frame '{msg.header.frame_id}' is not the walk frame '{frame_id}'")
+    steps = []
+    for i, f in enumerate(msg.footsteps):
+        if f.side not in (Side.LEFT, Side.RIGHT):
+            raise PlanError(i, f"side {f.side} is neither LEFT (1) nor RIGHT (2)")
+        if f.duration != 0.0 and not math.isclose(f.duration, step_period, abs_tol=1e-9):
+            raise PlanError(i, f"duration {f.duration:g} s: only 0 or the walk's step period "
+                               f"{step_period:g} s")
+        p = f.pose.position
+        try:
+            yaw = yaw_of(f.pose.orientation)
+        except ValueError as err:
+            raise PlanError(i, str(err)) from None
+        if not (math.isfinite(p.x) and math.isfinite(p.y)):
+            raise PlanError(i, "position not finite")
+        steps.append(PlannedStep(Side(f.side), (p.x, p.y, yaw)))
+    return steps

@@ -4,13 +4,19 @@
 steps of 0.8 s, forward for the first 3, turning right (negative turn) from step 4 to step 11,
 then backward to the end, the stride changing within -0.25..+0.25 m and the turn magnitude
 within 0..0.34 rad while walking. Stabilizer tests and the docs plots reuse it.
+
+``TWELVE_FOOTHOLD_PLAN`` is a footstep plan from the rest stance (feet at +-0.085 m about the
+origin): a left curve, a sidestep to the left while turning back, a straight walk, and the
+closing step beside the last foothold.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
 
+from lipm_common.sides import Side
 from lipm_common.step_command import STOP, StepCommand
+from lipm_walk_gen.footstep_plan import PlannedStep
 from lipm_walk_gen.generator import WalkGenerator
 from lipm_walk_gen.params import WalkParams
 from lipm_walk_gen.pattern import PatternSample
@@ -28,6 +34,32 @@ PAPER_STEPS: tuple[tuple[float, float], ...] = (
     (-0.10, 0.0), (-0.20, 0.0), (-0.25, 0.0), (-0.25, 0.0), (-0.20, 0.0), (-0.10, 0.0),
 )
 """(stride_x, turn) of the 17 regular steps; the stop's capture and closing steps make 19."""
+
+
+_L, _R = Side.LEFT, Side.RIGHT
+TWELVE_FOOTHOLD_PLAN: tuple[PlannedStep, ...] = tuple(PlannedStep(side, pose) for side, pose in (
+    (_L, (0.1310, 0.0948, 0.15)), (_R, (0.3115, -0.0478, 0.30)),
+    (_L, (0.3834, 0.1628, 0.45)), (_R, (0.5980, 0.0798, 0.60)),
+    (_L, (0.4802, 0.3537, 0.525)), (_R, (0.6007, 0.2253, 0.45)),
+    (_L, (0.5251, 0.5137, 0.375)), (_R, (0.6251, 0.3688, 0.30)),
+    (_L, (0.7457, 0.5748, 0.20)), (_R, (0.9409, 0.4070, 0.10)),
+    (_L, (1.1000, 0.5850, 0.0)), (_R, (1.1000, 0.4150, 0.0)),
+))
+"""(side, (x, y, yaw)) in the walk frame, next first."""
+
+
+def run_plan(generator: WalkGenerator, steps: Sequence[PlannedStep], limit: float = 60.0,
+             start: float = 0.0) -> list[PatternSample]:
+    """Take ``steps`` at pattern time ``start`` and sample at ``rate`` until the walk is at
+    rest again (at most ``limit`` s)."""
+    rate = generator.params.rate
+    samples = [generator.sample(start)]
+    generator.set_plan(list(steps))
+    k = round(start * rate)
+    while not generator.is_at_rest and k < (start + limit) * rate:
+        k += 1
+        samples.append(generator.sample(k / rate))
+    return samples
 
 
 def fix_time(params: WalkParams, step: int, start: float = 0.0) -> float:

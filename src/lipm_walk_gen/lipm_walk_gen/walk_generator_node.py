@@ -1,7 +1,9 @@
 """ROS 2 node `walk_generator`: the pattern generator core on a 200 Hz pattern clock.
 
-Only converts: StepCommand / Twist in, core samples out as WalkTarget, PointStamped, Footsteps,
-MarkerArray and diagnostics. The walking itself is `lipm_walk_gen.generator`.
+Only converts: StepCommand / Twist / FootstepPlan and WalkTo goals in, core samples out as
+WalkTarget, PointStamped, Footsteps, MarkerArray and diagnostics. The walking itself is
+`lipm_walk_gen.generator`; which input drives it, `lipm_walk_gen.sources`; the action,
+`lipm_walk_gen.walk_to_action`.
 
 Pattern clock: sample k describes the instant start + k / rate and carries that stamp. The
 timer normally publishes k, k + 1, ...; when it fires a whole period or more late it publishes
@@ -22,14 +24,14 @@ import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PointStamped, PoseArray, Twist
 from lipm_msgs.msg import Footstep as FootstepMsg
-from lipm_msgs.msg import Footsteps, StepCommand, WalkTarget
+from lipm_msgs.msg import FootstepPlan, Footsteps, StepCommand, WalkTarget
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile
 from rclpy.time import Time
 from std_msgs.msg import Header
 from visualization_msgs.msg import MarkerArray
 
-from lipm_common.diagnostics import OK, WARN, diagnostic_array
+from lipm_common.diagnostics import ERROR, OK, WARN, diagnostic_array
 from lipm_common.node_main import run
 from lipm_common.param_spec import Value
 from lipm_common.ros_params import ParameterBinding
@@ -38,13 +40,22 @@ from lipm_common.step_command import STOP
 from lipm_common.step_command import StepCommand as CoreCommand
 from lipm_common.throttle import Throttle
 from lipm_common.tick_stats import TickStats
+from lipm_walk_gen.footstep_plan import PlanError
 from lipm_walk_gen.generator import WalkGenerator
 from lipm_walk_gen.markers import footstep_markers, support_markers
-from lipm_walk_gen.messages import fill_walk_target, footstep_msg, pattern_stamp, point
+from lipm_walk_gen.messages import (
+    fill_walk_target,
+    footstep_msg,
+    pattern_stamp,
+    plan_from_msg,
+    point,
+)
 from lipm_walk_gen.params import SPECS, WalkParams
 from lipm_walk_gen.pattern import PatternSample
 from lipm_walk_gen.rotation import heading
+from lipm_walk_gen.sources import CommandFilter
 from lipm_walk_gen.swing import Pose2
+from lipm_walk_gen.walk_to_action import WalkToServer
 
 NODE_NAME = "walk_generator"
 # Parameters a walking generator can take at once; the others change the pattern's timing or
@@ -71,6 +82,13 @@ class WalkGeneratorNode(Node):
         self._pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", qos)
         self.create_subscription(StepCommand, "step_command", self._on_step_command, qos)
         self.create_subscription(Twist, "cmd_vel", self._on_cmd_vel, qos)
+        self.create_subscription(FootstepPlan, "footstep_plan", self._on_plan, qos)
+        self._commands = CommandFilter()
+        self._walk_to = WalkToServer(
+            self, lambda: self._gen, p.frame_id, lambda: self._stance_sub is None)
+        self._rejected_plans = 0
+        self._shortfalls_seen = 0
+        self._last_refusal = ""
         self._stance_sub = None
         if p.stance_wait > 0.0:
             self._stance_sub = self.create_subscription(
@@ -117,11 +135,15 @@ class WalkGeneratorNode(Node):
 
     # --- commands --------------------------------------------------------------------------
     def _command(self, walk: bool, stride_x: float, stride_y: float, turn: float) -> None:
-        accepted = self._gen.set_command(CoreCommand(walk, stride_x, stride_y, turn))
+        command = CoreCommand(walk, stride_x, stride_y, turn)
+        if not self._commands.admits(command, self._gen.following_plan or self._walk_to.active):
+            return
+        accepted = self._gen.set_command(command)
         if not accepted:
             if self._throttle.ready("command"):
                 self.get_logger().warn("rejected a non-finite command; the previous one stays")
             return
+        self._walk_to.preempt("preempted by a velocity command")
         self._last_command = self.get_clock().now()
         if self._timed_out and walk:
             self.get_logger().info("command input alive")
@@ -138,8 +160,29 @@ class WalkGeneratorNode(Node):
             moving, msg.linear.x * period, msg.linear.y * period, msg.angular.z * period
         )
 
+    def _on_plan(self, msg: FootstepPlan) -> None:
+        p = self._binding.params
+        try:
+            if self._stance_sub is not None:
+                raise PlanError(0, "the pattern has not started: waiting for a stance")
+            self._gen.set_plan(plan_from_msg(msg, p.frame_id, p.step_period))
+        except PlanError as err:
+            self._rejected_plans += 1
+            self._last_refusal = str(err)
+            self.get_logger().error(f"refused a footstep_plan, the walk goes on: {err}")
+            self._pub_diag.publish(diagnostic_array(
+                self, "footstep plan", ERROR, f"refused: {err}",
+                {"rejected_plans": self._rejected_plans, "bad_foothold": err.index}))
+            return
+        self._walk_to.preempt("replaced by a footstep plan")
+        count = len(msg.footsteps)
+        self.get_logger().info(
+            f"footstep plan of {count} footholds" if count else "empty footstep plan: stopping")
+
     def _check_command_timeout(self, now: Time) -> None:
-        if self._timed_out or self._last_command is None:
+        # a plan or a goal needs no command stream (lipm_walk_gen.sources)
+        if self._timed_out or self._last_command is None or self._gen.following_plan \
+                or self._walk_to.active:
             return
         timeout = self._binding.params.command_timeout
         if (now - self._last_command).nanoseconds * 1e-9 > timeout:
@@ -201,6 +244,7 @@ class WalkGeneratorNode(Node):
         origin = self._start.nanoseconds
         header = Header(stamp=pattern_stamp(origin, t), frame_id=self._binding.params.frame_id)
         self._pub_target.publish(fill_walk_target(self._target, header, sample, origin))
+        self._walk_to.tick()
         # The plotting and viewing topics cost only when someone listens.
         if self._pub_com.get_subscription_count() > 0:
             self._pub_com.publish(PointStamped(header=header, point=point(sample.com)))
@@ -216,7 +260,7 @@ class WalkGeneratorNode(Node):
     def _plan_changed(self, sample: PatternSample) -> bool:
         """Whether the plan changed since the last call (a landing or a new foothold)."""
         nxt = sample.next_footstep
-        key = (sample.step_index, nxt.index, tuple(nxt.pose.position))
+        key = (sample.step_index, nxt.index, tuple(nxt.pose.position), self._gen.plan_version)
         changed, self._footsteps_key = key != self._footsteps_key, key
         return changed
 
@@ -247,10 +291,21 @@ class WalkGeneratorNode(Node):
         values: dict[str, Value] = {
             **summary,
             "rejected_commands": self._gen.rejected_commands,
+            "rejected_plans": self._rejected_plans,
+            "last_refused_plan": self._last_refusal,
+            "rejected_goals": self._walk_to.refused,
+            "following_plan": self._gen.following_plan,
+            "plan_shortfalls": self._gen.plan_shortfalls,
             "walking": self._gen.is_walking,
             "command_timed_out": self._timed_out,
         }
         late = summary["deadline_misses_last_s"] > 0
+        if self._gen.plan_shortfalls > self._shortfalls_seen:
+            self._shortfalls_seen = self._gen.plan_shortfalls
+            late = True
+            self.get_logger().warn(
+                "the footstep plan asks more than the CoM can follow: the ZMP stands at the "
+                f"sole's edge ({self._shortfalls_seen} footholds so far)")
         self._pub_diag.publish(
             diagnostic_array(
                 self,

@@ -38,6 +38,18 @@ def walking_frame(feet: dict[Side, Pose2]) -> Pose2:
     return 0.5 * (lx + rx), 0.5 * (ly + ry), lyaw + 0.5 * wrap_angle(ryaw - lyaw)
 
 
+def compose(frame: Pose2, local: Pose2) -> Pose2:
+    """``local`` (x, y, yaw in ``frame``) in the frame ``frame`` is expressed in."""
+    c, s = math.cos(frame[2]), math.sin(frame[2])
+    return (frame[0] + c * local[0] - s * local[1], frame[1] + s * local[0] + c * local[1],
+            wrap_angle(frame[2] + local[2]))
+
+
+def pose_error(frame: Pose2, goal: Pose2) -> tuple[float, float]:
+    """(distance, goal heading - frame heading in [-pi, pi)) from ``frame`` to ``goal``."""
+    return math.hypot(goal[0] - frame[0], goal[1] - frame[1]), wrap_angle(goal[2] - frame[2])
+
+
 def foot_at(frame: Pose2, side: Side, width: float) -> Pose2:
     """Where ``side``'s foot stands in walking frame ``frame``."""
     x, y, yaw = frame

@@ -1,0 +1,233 @@
+"""Footstep plans and walk-to goals in the generator core: footholds landed exactly, every
+physical check at every sample, bad plans refused at their first bad foothold, and the
+priority between a plan and velocity commands."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from lipm_analysis.recording import WalkRecording
+from lipm_analysis.walk_checks import violations
+from lipm_common.sides import Side
+from lipm_common.step_command import STOP, StepCommand
+from lipm_walk_gen import scenarios
+from lipm_walk_gen.footstep_plan import PlanError, PlannedStep, check_plan
+from lipm_walk_gen.generator import WalkGenerator
+from lipm_walk_gen.params import WalkParams
+from lipm_walk_gen.pattern import Footstep
+from lipm_walk_gen.rotation import heading
+from lipm_walk_gen.sources import CommandFilter
+from lipm_walk_gen.walk_to import compose, plan_to, pose_error, walking_frame
+
+pytestmark = pytest.mark.unit
+
+TALOS = WalkParams.defaults()
+PLAN = list(scenarios.TWELVE_FOOTHOLD_PLAN)
+
+
+def _pose(f: Footstep) -> tuple[float, float, float]:
+    return float(f.pose.position[0]), float(f.pose.position[1]), float(heading(f.pose.quaternion))
+
+
+def _landing_errors(placed: list[Footstep], plan: list[PlannedStep]) -> tuple[float, float]:
+    """Largest position and heading error of ``placed`` (the last len(plan)) against ``plan``."""
+    placed = placed[-len(plan):]
+    assert [f.side for f in placed] == [s.side for s in plan]
+    position = max(math.dist(_pose(f)[:2], s.pose[:2]) for f, s in zip(placed, plan, strict=True))
+    yaw = max(abs(_pose(f)[2] - s.pose[2]) for f, s in zip(placed, plan, strict=True))
+    return position, yaw
+
+
+def _walk_until_rest(gen: WalkGenerator, t: float, limit: float = 60.0) -> list:
+    samples = []
+    while not gen.is_at_rest and t < limit:
+        samples.append(gen.sample(t))
+        t += 1.0 / TALOS.rate
+    return samples
+
+
+def test_a_twelve_foothold_plan_lands_exactly_with_every_check_holding() -> None:
+    gen = WalkGenerator(TALOS)
+    samples = scenarios.run_plan(gen, PLAN)
+    assert gen.is_at_rest and not gen.following_plan and gen.plan_shortfalls == 0
+    placed, planned = gen.footsteps()
+    assert len(placed) == 12 and planned == []
+    position, yaw = _landing_errors(placed, PLAN)
+    assert position < 1e-9 and yaw < 1e-9
+    rec = WalkRecording.from_samples(samples)
+    assert violations(rec, TALOS) == []
+    # the plan turns and sidesteps: the walk does
+    assert np.ptp(rec.left_yaw) > 0.5 and np.ptp(rec.com[:, 1]) > 0.4
+    # at rest midway between the last two footholds
+    final = samples[-1].com[:2]
+    assert np.allclose(final, np.mean([PLAN[-1].pose[:2], PLAN[-2].pose[:2]], axis=0), atol=1e-6)
+
+
+def test_the_zmp_stands_in_for_eq17_inside_the_planned_sole() -> None:
+    """A plan whose first stride is long: eq. 17 wants the ankle elsewhere, the ZMP moves off
+    the planned ankle (inside the sole) instead of the foot."""
+    steps = plan_to((1.0, 0.0, 0.0), WalkGenerator(TALOS).feet, None, TALOS)
+    gen = WalkGenerator(TALOS)
+    rec = WalkRecording.from_samples(scenarios.run_plan(gen, steps))
+    assert violations(rec, TALOS) == []
+    single = rec.support != 0
+    foot = np.where((rec.support == 1)[:, None], rec.left[:, :2], rec.right[:, :2])
+    offsets = np.linalg.norm(rec.zmp[single, :2] - foot[single], axis=1)
+    assert offsets.max() > 1e-3  # the ZMP did leave the ankle
+    assert _landing_errors(gen.footsteps()[0], steps)[0] < 1e-9
+
+
+def _refused(steps: list[PlannedStep], first_side: Side | None = None) -> PlanError:
+    with pytest.raises(PlanError) as info:
+        check_plan(steps, WalkGenerator(TALOS).feet, first_side, TALOS)
+    return info.value
+
+
+def _moved(index: int, dx: float = 0.0, dy: float = 0.0, dyaw: float = 0.0) -> list[PlannedStep]:
+    steps = list(PLAN)
+    side, (x, y, yaw) = steps[index]
+    steps[index] = PlannedStep(side, (x + dx, y + dy, yaw + dyaw))
+    return steps
+
+
+@pytest.mark.parametrize(("steps", "index", "words"), [
+    (_moved(5, dx=0.3), 5, "beyond max_stride_x"),
+    (_moved(3, dyaw=0.6), 3, "beyond max_turn"),
+    (_moved(6, dy=-0.5), 6, "cross"),
+    (_moved(7, dy=0.08), 7, "closer than min_foot_separation"),
+    (_moved(4, dy=0.25), 4, "twice max_stride_y"),
+    (_moved(2, dx=math.nan), 2, "not finite"),
+    (PLAN[:3] + PLAN[4:], 3, "the right foot lands next"),
+])
+def test_a_bad_foothold_refuses_the_plan_at_its_index(steps, index: int, words: str) -> None:
+    check_plan(PLAN, WalkGenerator(TALOS).feet, None, TALOS)  # the plan itself is good
+    err = _refused(steps)
+    assert err.index == index and words in err.reason, str(err)
+
+
+def test_the_walk_in_progress_alternates_the_first_foothold_of_a_new_plan() -> None:
+    err = _refused(PLAN, first_side=Side.RIGHT)
+    assert err.index == 0 and "the right foot lands next" in err.reason
+
+
+def test_a_refused_plan_leaves_the_walk_unchanged() -> None:
+    gen, reference = WalkGenerator(TALOS), WalkGenerator(TALOS)
+    for g in (gen, reference):
+        g.set_plan(PLAN)
+    t, ours, theirs = 0.0, [], []
+    while not reference.is_at_rest:
+        if abs(t - 2.0) < 1e-9:
+            feet, first = gen.stance_after_fixed()
+            bad = plan_to((2.0, 0.0, 0.0), feet, first, TALOS)
+            bad[3] = PlannedStep(bad[3].side, (9.0, 9.0, 0.0))
+            with pytest.raises(PlanError):
+                gen.set_plan(bad)
+        ours.append(gen.sample(t).com)
+        theirs.append(reference.sample(t).com)
+        t = round(t + 1.0 / TALOS.rate, 9)
+    assert np.array_equal(ours, theirs) and gen.is_at_rest
+
+
+def test_a_plan_takes_over_a_walking_command_at_the_next_unfixed_foothold() -> None:
+    gen = WalkGenerator(TALOS)
+    gen.set_command(StepCommand(True, 0.2, 0.0, 0.1))
+    samples = [gen.sample(k / TALOS.rate) for k in range(int(3.0 * TALOS.rate))]
+    fixed = [(f.index, f.side, _pose(f)) for f in gen.footsteps()[1]]
+    feet, first = gen.stance_after_fixed()
+    assert first is not None and fixed[-1][1] is first.other
+    goal = compose(walking_frame(feet), (1.2, 0.1, 0.3))  # on along the way it walks
+    steps = plan_to(goal, feet, first, TALOS)
+    gen.set_plan(steps)
+    now = [(f.index, f.side, _pose(f)) for f in gen.footsteps()[1]]
+    assert now[: len(fixed)] == fixed  # what was fixed stays
+    samples += _walk_until_rest(gen, samples[-1].t + 1.0 / TALOS.rate)
+    assert _landing_errors(gen.footsteps()[0], steps) < (1e-9, 1e-9)
+    assert violations(WalkRecording.from_samples(samples), TALOS) == []
+    distance, yaw = pose_error(walking_frame(gen.feet), goal)
+    assert distance < 1e-9 and abs(yaw) < 1e-9 and gen.plan_shortfalls == 0
+
+
+@pytest.mark.parametrize("stop", ["empty plan", "command"])
+def test_an_empty_plan_or_a_command_stops_within_the_stop_of_today(stop: str) -> None:
+    gen = WalkGenerator(TALOS)
+    steps = plan_to((3.0, 0.0, 0.0), gen.feet, None, TALOS)
+    gen.set_plan(steps)
+    samples = [gen.sample(k / TALOS.rate) for k in range(int(3.0 * TALOS.rate))]
+    landed = gen.footsteps_landed
+    if stop == "empty plan":
+        gen.set_plan([])
+    else:
+        gen.set_command(STOP)
+    assert not gen.following_plan
+    samples += _walk_until_rest(gen, samples[-1].t + 1.0 / TALOS.rate)
+    assert gen.is_at_rest and gen.footsteps_landed - landed <= 3 < len(steps) - landed
+    assert violations(WalkRecording.from_samples(samples), TALOS) == []
+
+
+def test_a_new_plan_replaces_the_rest_of_the_old_one() -> None:
+    gen = WalkGenerator(TALOS)
+    gen.set_plan(plan_to((3.0, 0.0, 0.0), gen.feet, None, TALOS))
+    samples = [gen.sample(k / TALOS.rate) for k in range(int(3.0 * TALOS.rate))]
+    feet, first = gen.stance_after_fixed()
+    steps = plan_to(compose(walking_frame(feet), (0.8, -0.1, -0.3)), feet, first, TALOS)
+    gen.set_plan(steps)
+    samples += _walk_until_rest(gen, samples[-1].t + 1.0 / TALOS.rate)
+    assert _landing_errors(gen.footsteps()[0], steps) < (1e-9, 1e-9)
+    assert violations(WalkRecording.from_samples(samples), TALOS) == []
+
+
+@pytest.mark.parametrize(("goal", "most"), [
+    ((1.0, 0.0, 0.0), 5),  # four strides of 0.25 m and the closing step
+    ((0.0, 0.5, 0.0), 8),  # sidestepping, 0.16 m for the outward foot
+    ((-1.0, 0.0, math.pi), 21),  # behind, turned: turn, walk, no last turn
+])
+def test_walk_to_reaches_the_goals_of_the_action(goal, most: int) -> None:
+    gen = WalkGenerator(TALOS)
+    steps = plan_to(goal, gen.feet, None, TALOS)
+    assert len(steps) <= most
+    samples = scenarios.run_plan(gen, steps)
+    assert violations(WalkRecording.from_samples(samples), TALOS) == []
+    distance, yaw = pose_error(walking_frame(gen.feet), goal)
+    assert distance < 1e-9 and abs(yaw) < 1e-9 and gen.plan_shortfalls == 0
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.floats(-2.0, 2.0), st.floats(-2.0, 2.0), st.floats(-math.pi, math.pi),
+       st.sampled_from([None, Side.LEFT, Side.RIGHT]))
+def test_every_goal_plan_is_one_the_walk_accepts_and_ends_on_the_goal(x, y, yaw, first) -> None:
+    feet = WalkGenerator(TALOS).feet
+    steps = plan_to((x, y, yaw), feet, first, TALOS)
+    check_plan(steps, feet, first, TALOS)
+    end = dict(feet)
+    for step in steps:
+        end[step.side] = step.pose
+    distance, error = pose_error(walking_frame(end), (x, y, yaw))
+    assert distance < 1e-9 and abs(error) < 1e-9
+
+
+def test_only_a_new_command_takes_the_walk_from_a_plan() -> None:
+    commands = CommandFilter()
+    idle, walking = STOP, StepCommand(True, 0.1)
+    assert commands.admits(idle, plan_in_progress=False)
+    assert not commands.admits(idle, plan_in_progress=True)  # a gamepad repeating itself
+    assert commands.admits(walking, plan_in_progress=True)  # a stick moved
+    assert not commands.admits(walking, plan_in_progress=True)
+    assert commands.admits(walking, plan_in_progress=False)  # no plan: every command counts
+
+
+def test_a_plan_that_turns_a_moving_com_too_sharply_is_counted() -> None:
+    """Footholds are the planner's to choose; where the ZMP cannot make up for them inside the
+    sole, the generator says so (the node warns on /diagnostics)."""
+    gen = WalkGenerator(TALOS)
+    gen.set_command(StepCommand(True, 0.25))
+    for k in range(int(3.0 * TALOS.rate)):
+        gen.sample(k / TALOS.rate)
+    feet, first = gen.stance_after_fixed()
+    gen.set_plan(plan_to(compose(walking_frame(feet), (0.0, 0.6, 0.0)), feet, first, TALOS))
+    _walk_until_rest(gen, 3.0)
+    assert gen.plan_shortfalls > 0
