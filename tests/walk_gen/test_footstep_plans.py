@@ -213,11 +213,14 @@ def test_every_goal_plan_is_one_the_walk_accepts_and_ends_on_the_goal(x, y, yaw,
 def test_only_a_new_command_takes_the_walk_from_a_plan() -> None:
     commands = CommandFilter()
     idle, walking = STOP, StepCommand(True, 0.1)
-    assert commands.admits(idle, plan_in_progress=False)
-    assert not commands.admits(idle, plan_in_progress=True)  # a gamepad repeating itself
-    assert commands.admits(walking, plan_in_progress=True)  # a stick moved
-    assert not commands.admits(walking, plan_in_progress=True)
-    assert commands.admits(walking, plan_in_progress=False)  # no plan: every command counts
+    assert not commands.admits(idle, plan_in_progress=True)  # a gamepad coming up idle
+    assert not commands.admits(idle, plan_in_progress=True)  # and repeating itself
+    assert commands.admits(idle, plan_in_progress=False)  # no plan: every command counts
+    assert commands.admits(walking, plan_in_progress=True)  # walk pressed
+    assert not commands.admits(walking, plan_in_progress=True)  # held
+    assert commands.admits(StepCommand(True, 0.2), plan_in_progress=True)  # a stick moved
+    assert commands.admits(idle, plan_in_progress=True)  # stop pressed after walking
+    assert commands.admits(walking, plan_in_progress=False)
 
 
 def test_a_plan_that_turns_a_moving_com_too_sharply_is_counted() -> None:

@@ -21,7 +21,7 @@ simulator's ``/clock``, from 0), and then count from the first Joy's stamp (``si
 from __future__ import annotations
 
 import os
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass, field, fields
 from pathlib import Path
@@ -302,8 +302,8 @@ def _points(rows: list[tuple[int, Any]], origin: _Origin) -> Points:
     return Points(_timing(rows, origin), np.array([_xyz(m.point) for _, m in rows]))
 
 
-def _walk(rows: list[tuple[int, Any]], origin: int) -> WalkRecording:
-    msgs = [m for _, m in rows]
+def walk_recording(msgs: Sequence[Any], origin: int) -> WalkRecording:
+    """lipm_msgs/WalkTarget messages as a recording, t = 0 at stamp ``origin`` [ns]."""
 
     def arr(get: Any) -> np.ndarray:
         return np.array([get(m) for m in msgs], dtype=float)
@@ -379,7 +379,8 @@ def read_bag(path: Path) -> WalkBag:
 
     walk = walk_timing = feet = joy = commands = None
     if rows := by_role.get("walk_target"):
-        walk, walk_timing = _walk(rows, origin.stamp), _timing(rows, origin)
+        walk = walk_recording([m for _, m in rows], origin.stamp)
+        walk_timing = _timing(rows, origin)
         feet = np.array([(_xyzw(m.left_foot.orientation), _xyzw(m.right_foot.orientation))
                          for _, m in rows])
     if rows := by_role.get("joy"):
