@@ -29,7 +29,7 @@ ROSDEP_KEYS = {
     "python3-matplotlib", "python3-scipy", "python3-pytest", "python3-hypothesis",
     # released into Jazzy (distribution.yaml)
     "pinocchio", "eigenpy", "rclpy", "ament_cmake", "ament_cmake_python", "ament_index_python",
-    "rosidl_default_generators", "rosidl_default_runtime", "builtin_interfaces",
+    "rosidl_default_generators", "rosidl_default_runtime", "builtin_interfaces", "action_msgs",
     "rcl_interfaces", "rosgraph_msgs", "std_msgs", "sensor_msgs", "geometry_msgs", "nav_msgs",
     "trajectory_msgs", "visualization_msgs", "diagnostic_msgs", "tf2_msgs", "launch",
     "launch_ros", "launch_testing", "launch_testing_ros", "joy", "robot_state_publisher",
