@@ -67,17 +67,27 @@ def test_tf_and_odometry_are_the_commanded_base(ros, nodes):
     assert ros.wait_for_subscriber(pub, timeout=30.0), proc.output()
     assert ros.wait_for(lambda: proc.popen.poll() is None and all(
         ros.node.count_publishers(t) for t in ("/tf", "odom", "base_pose", "joint_states")))
-    ros.spin_for(1.0)  # every subscription matched before the first target
-    targets = _targets(400)
-    _feed(ros, pub, targets)
-    assert ros.wait_for(lambda: min(map(len, (tf, odom, base, joints))) >= len(targets)), (
+    streams = (tf, odom, base, joints)
+    assert ros.wait_for(lambda: all(r.matched() for r in streams))
+    # Walk on until every stream has carried 300 samples: the node's reader may match the
+    # walk_target writer seconds late (discovery runs per direction) and miss the first ones.
+    targets = []
+    for msg in _targets(2000):
+        pub.publish(msg)
+        targets.append(msg)
+        ros.spin_for(0.004)
+        if min(map(len, streams)) >= 300:
+            break
+    last = _stamp(targets[-1])
+    assert ros.wait_for(lambda: all(r.messages and _stamp(r.messages[-1]) == last
+                                    for r in streams)), (
         f"{len(tf)} tf, {len(odom)} odom, {len(base)} base_pose, {len(joints)} joint_states "
         f"of {len(targets)}\n{proc.output()}")
 
-    # The node publishes /tf, odom and base_pose once it sees a listener, which may be a few
-    # targets late: from the first stamp all of them carry on, one /tf message per joint state.
-    start = max(_stamp(received.messages[0]) for received in (tf, odom, base, joints))
-    assert start <= _stamp(targets[20])
+    # From the first stamp all of them carry, every one carries on, one /tf message per joint
+    # state (the node publishes /tf, odom and base_pose once it sees a listener).
+    start = max(_stamp(received.messages[0]) for received in streams)
+    assert sum(_stamp(m) >= start for m in joints.messages) >= 250, "too little of the walk"
     tf_messages = [m for m in tf.messages if _stamp(m) >= start]
     assert [_stamp(m) for m in tf_messages] == [
         _stamp(m) for m in joints.messages if _stamp(m) >= start]

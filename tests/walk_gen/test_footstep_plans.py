@@ -207,7 +207,7 @@ def test_every_goal_plan_is_one_the_walk_accepts_and_ends_on_the_goal(x, y, yaw,
     for step in steps:
         end[step.side] = step.pose
     distance, error = pose_error(walking_frame(end), (x, y, yaw))
-    assert distance < 1e-9 and abs(error) < 1e-9
+    assert distance < 1e-6 and abs(error) < 1e-6  # walk_to.STRAIGHT: a goal that near is there
 
 
 def test_only_a_new_command_takes_the_walk_from_a_plan() -> None:
