@@ -3,7 +3,7 @@
 <package format="3">
   <name>lipm_teleop</name>
   <version>0.1.0</version>
-  <description>Gamepad teleoperation of the walk (Joy to StepCommand), a scripted virtual gamepad and an SDL2 gamepad bridge.</description>
+  <description>Gamepad teleoperation of the walk (Joy to StepCommand), a scripted virtual gamepad (with footstep plans and WalkTo goals) and an SDL2 gamepad bridge.</description>
   <maintainer email="lipm-walk@example.com">lipm walk team</maintainer>
   <license>Apache-2.0</license>
 
@@ -11,6 +11,8 @@
   <exec_depend>lipm_common</exec_depend>
   <exec_depend>lipm_msgs</exec_depend>
   <exec_depend>std_msgs</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>action_msgs</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>python3-yaml</exec_depend>

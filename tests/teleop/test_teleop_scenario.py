@@ -2,11 +2,16 @@
 
 import pytest
 
+from lipm_common.sides import Side
 from lipm_teleop.mapping import Teleop
 from lipm_teleop.params import CONFIG_DIR, TeleopParams, load_params
 from lipm_teleop.scenario import (
     PAD_SIZES,
     RATE,
+    Cancel,
+    Foothold,
+    Goal,
+    Plan,
     ScenarioError,
     load_scenario,
     parse_scenario,
@@ -108,6 +113,29 @@ BAD = [
     ("frames:\n  - time: x\n", 2, "time must be a number"),
     ("frames:\n  - time: 0.0\n    axes: {-1: 0.5}\n", 3, "index >= 0"),
     ("duration: 1.0\nframes:\n  - time: 2.0\n", 1, "ends before the last frame"),
+    ("frames:\n  - time: 0.0\n    plan: []\n", 3, "non-empty list of footholds"),
+    ("frames:\n  - time: 0.0\n    plan:\n      - {side: left, x: 0.1}\n", 4,
+     "foothold without 'y'"),
+    ("frames:\n  - time: 0.0\n    plan:\n      - {side: up, x: 0.1, y: 0.0}\n", 4,
+     "side must be left or right"),
+    ("frames:\n  - time: 0.0\n    plan:\n      - {side: left, x: 0.1, y: 0.1}\n"
+     "      - {side: left, x: 0.2, y: 0.1}\n", 5, "left foot twice in a row"),
+    ("frames:\n  - time: 0.0\n    plan:\n      - {side: left, x: 0.1, y: 0.1, yaw: 90}\n", 4,
+     "yaw [rad] must be within"),
+    ("frames:\n  - time: 0.0\n    plan:\n      - {side: left, x: 0.1, y: 0.1, z: 0.0}\n", 4,
+     "unknown key 'z' in a foothold"),
+    ("frames:\n  - time: 0.0\n    goal: {x: 1.0, y: 0.0}\n", 3, "goal without 'frame'"),
+    ("frames:\n  - time: 0.0\n    goal: {x: 1.0, y: 0.0, frame: map}\n", 3,
+     "frame must be odom or base_link"),
+    ("frames:\n  - time: 0.0\n    goal:\n      x: 1.0\n      y: 0.0\n      frame: odom\n"
+     "      position_tolerance: -0.1\n", 7, "position_tolerance must be within [0.0, inf]"),
+    ("frames:\n  - time: 0.0\n    goal: {x: .nan, y: 0.0, frame: odom}\n", 3,
+     "x must be within"),
+    ("frames:\n  - time: 0.0\n    goal: {x: 1.0, y: 0.0, frame: odom}\n    cancel: true\n",
+     4, "a frame carries one event, not goal and cancel"),
+    ("frames:\n  - time: 0.0\n    goal: {x: 1.0, y: 0.0, frame: odom}\n  - time: 1.0\n"
+     "    cancel: false\n", 5, "cancel must be true"),
+    ("frames:\n  - time: 0.0\n    cancel: true\n", 2, "cancel before any goal"),
 ]
 
 
@@ -132,3 +160,41 @@ def test_profile_dependent_errors_name_the_line(tmp_path) -> None:
         list(render(load_scenario(path), TeleopParams.from_values({"axis_stride_y": -1})))
     with pytest.raises(ScenarioError, match="cannot read"):
         load_scenario(tmp_path / "missing.yaml")
+
+
+EVENTS = """\
+frames:
+  - time: 0.0
+    buttons: [enable]
+  - time: 1.0
+    plan:
+      - {side: right, x: 0.1, y: -0.085, yaw: -0.1}
+      - {side: left, x: 0.1, y: 0.085}
+  - time: 2.0
+    sticks: {stride_x: 0.5}
+    goal: {x: 1.0, y: -0.5, yaw: 1.5, frame: base_link, yaw_tolerance: 0.1}
+  - time: 3.0
+    cancel: true
+"""
+
+
+def test_plan_goal_and_cancel_events_at_their_frames() -> None:
+    scenario = parse_scenario(EVENTS, "events.yaml")
+    assert [(f.time, f.line, f.event) for f in scenario.events] == [
+        (1.0, 4, Plan((Foothold(Side.RIGHT, 0.1, -0.085, -0.1), Foothold(Side.LEFT, 0.1, 0.085,
+                                                                              0.0)))),
+        (2.0, 8, Goal(1.0, -0.5, 1.5, "base_link", position_tolerance=0.0, yaw_tolerance=0.1)),
+        (3.0, 11, Cancel()),
+    ]
+    assert scenario.has(Plan) and scenario.has(Goal) and scenario.has(Cancel)
+    # an event's frame is still a key frame of the pad
+    samples = {round(s.time, 3): s for s in render(scenario, load_params({}))}
+    assert samples[2.5].axes[1] > 0.0 and samples[0.5].buttons[9] == 1
+
+
+@pytest.mark.parametrize("name", ["paper_experiment", "circle"])
+def test_the_gamepad_scenarios_carry_no_events(name: str) -> None:
+    scenario = load_scenario(SCENARIOS / f"{name}.yaml")
+    assert scenario.events == ()
+    assert not any(scenario.has(kind) for kind in (Plan, Goal, Cancel))
+

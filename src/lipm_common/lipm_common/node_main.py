@@ -7,7 +7,8 @@ KeyboardInterrupt raised while a message is being converted surfaces as a Runtim
 take, before rclpy's signal thread has shut the context down (it happens on a loaded machine).
 So the Python-level handlers installed here note every stop signal, and any exception after
 one is the requested stop too. An invalid parameter at start-up is reported in one line and
-exits 2.
+exits 2; a ``NodeFailure`` raised while spinning (the node cannot do its job: a server it needs
+is missing) is reported in one line too and exits 1.
 
 A node on a latency budget (the stabilizer) asks for rclpy's EventsExecutor: its wait and
 dispatch are C++, a shorter way from a message's arrival to its callback than the
@@ -48,6 +49,10 @@ class StopSignals:
             raise KeyboardInterrupt
 
 
+class NodeFailure(Exception):  # noqa: N818 (an outcome the node reports, as ParameterError)
+    """The node cannot do its job (from a callback): ``run`` logs the message, exit code 1."""
+
+
 _SPIN_SLICE = 0.1  # [s] longest wait of the EventsExecutor between checks for shutdown
 
 
@@ -82,6 +87,9 @@ def run(make_node: Callable[[], Node], name: str, *, events_executor: bool = Fal
     except ParameterError as err:
         rclpy.logging.get_logger(name).fatal(str(err))
         code = 2
+    except NodeFailure as err:
+        rclpy.logging.get_logger(name).error(str(err))
+        code = 1
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except Exception:

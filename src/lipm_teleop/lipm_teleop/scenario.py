@@ -12,12 +12,28 @@ A scenario file::
         axes: {4: -1.0}                  # raw Joy axes by index, values in [-1, 1]
       - time: 2.0
         sticks: {stride_x: 1.0}          # ramps linearly from the previous key of this stick
+      - time: 3.0                        # a frame may also carry one event, sent at its time:
+        plan:                            # a footstep plan in odom, next foothold first; sides
+          - {side: left, x: 0.2, y: 0.085, yaw: 0.0}    # alternate, yaw [rad] defaults to 0
+          - {side: right, x: 0.2, y: -0.085}
+      - time: 9.0
+        goal: {x: 1.0, y: 0.0, yaw: 0.0, frame: base_link}   # a WalkTo goal (frame odom or
+                                         # base_link; position_tolerance [m], yaw_tolerance
+                                         # [rad] optional, 0 = the server's defaults)
+      - time: 12.0
+        cancel: true                     # cancel the goal in progress
 
 Each stick and raw axis is its own channel: neutral (0) until its first key frame, linear
 between its key frames, held after its last. A logical stick value is the fraction of the
 profile's scale that the teleop mapping will output (1.0 = +scale): the renderer puts it on the
 profile's axis, flips it when the profile's scale is negative and undoes the profile's deadzone
 rescaling, so the pad's Joy message carries what a human would have done with that pad.
+
+Events are not Joy: they go to the walk generator's ``footstep_plan`` topic and ``walk_to``
+action, so that one scenario file scripts a whole demo, gamepad and planner alike. They are
+checked here as far as the file alone allows (sides alternate, a cancel follows a goal); whether
+a plan can be walked depends on where the robot stands when it arrives, which only the walk
+generator knows.
 """
 
 from __future__ import annotations
@@ -31,6 +47,8 @@ from typing import NoReturn
 
 import yaml
 
+from lipm_common.sides import Side
+
 from .params import TeleopParams
 
 RATE = 50.0  # [Hz] the virtual gamepad's publication rate
@@ -43,11 +61,56 @@ BUTTONS = {"enable": "enable_button", "walk": "walk_button", "stop": "stop_butto
 PAD_SIZES = {"game_controller": (6, 21), "xbox": (8, 11), "f710": (8, 11), "ps4": (8, 13)}
 _TIME_EPS = 1e-9
 _TOP_KEYS = {"description", "duration", "frames"}
-_FRAME_KEYS = {"time", "sticks", "axes", "buttons", "note"}
+_EVENT_KEYS = ("plan", "goal", "cancel")
+_FRAME_KEYS = {"time", "sticks", "axes", "buttons", "note", *_EVENT_KEYS}
+_FOOTHOLD_KEYS = {"side", "x", "y", "yaw"}
+_GOAL_KEYS = {"x", "y", "yaw", "frame", "position_tolerance", "yaw_tolerance"}
+SIDE_NAMES = {side.label: side for side in Side}
+GOAL_FRAMES = ("odom", "base_link")
+"""The frames a goal may be given in: the walk's fixed frame, or the robot's walking frame when
+the goal arrives (as lipm_msgs/action/WalkTo reads them)."""
+_MAX_YAW = 2.0 * math.pi  # [rad] a larger value is most likely in degrees
 
 
 class ScenarioError(ValueError):
     """A scenario that cannot be used; the message is ``file:line: reason``."""
+
+
+@dataclass(frozen=True)
+class Foothold:
+    """One foothold of a plan event, in odom: the foot that lands, ankle x, y [m], yaw [rad]."""
+
+    side: Side
+    x: float
+    y: float
+    yaw: float
+
+
+@dataclass(frozen=True)
+class Plan:
+    """Publish these footholds (next first) as one lipm_msgs/FootstepPlan."""
+
+    footholds: tuple[Foothold, ...]
+
+
+@dataclass(frozen=True)
+class Goal:
+    """Send a lipm_msgs/action/WalkTo goal; tolerances of 0 leave the server's defaults."""
+
+    x: float
+    y: float
+    yaw: float
+    frame: str
+    position_tolerance: float = 0.0
+    yaw_tolerance: float = 0.0
+
+
+@dataclass(frozen=True)
+class Cancel:
+    """Cancel the goal in progress."""
+
+
+Event = Plan | Goal | Cancel
 
 
 @dataclass(frozen=True)
@@ -57,6 +120,7 @@ class Frame:
     sticks: Mapping[str, float]
     axes: Mapping[int, float]
     buttons: tuple[str | int, ...] | None  # None: keep the previous frame's buttons
+    event: Event | None = None
 
 
 @dataclass(frozen=True)
@@ -65,6 +129,15 @@ class Scenario:
     description: str
     duration: float
     frames: tuple[Frame, ...]
+
+    @property
+    def events(self) -> tuple[Frame, ...]:
+        """The frames that carry an event, in time order."""
+        return tuple(f for f in self.frames if f.event is not None)
+
+    def has(self, kind: type[Plan] | type[Goal] | type[Cancel]) -> bool:
+        """Whether some frame carries an event of this kind (what the player must connect)."""
+        return any(isinstance(f.event, kind) for f in self.frames)
 
 
 @dataclass(frozen=True)
@@ -107,6 +180,8 @@ def parse_scenario(text: str, source: str) -> Scenario:
         frame = parser.frame(node)
         if frames and frame.time <= frames[-1].time:
             parser.fail(node, f"time {frame.time} is not after the previous {frames[-1].time}")
+        if isinstance(frame.event, Cancel) and not any(isinstance(f.event, Goal) for f in frames):
+            parser.fail(node, "cancel before any goal: there is nothing to cancel")
         frames.append(frame)
     duration = frames[-1].time
     if "duration" in top:
@@ -187,7 +262,61 @@ class _Parser:
             buttons = self.buttons(keys["buttons"])
         if "note" in keys:
             self.string(keys["note"])
-        return Frame(time, node.start_mark.line + 1, sticks, axes, buttons)
+        return Frame(time, node.start_mark.line + 1, sticks, axes, buttons, self.event(keys))
+
+    def event(self, keys: dict[str, yaml.Node]) -> Event | None:
+        given = [k for k in _EVENT_KEYS if k in keys]
+        if len(given) > 1:
+            self.fail(keys[given[1]], f"a frame carries one event, not {' and '.join(given)}")
+        if not given:
+            return None
+        node = keys[given[0]]
+        if given[0] == "plan":
+            return self.plan(node)
+        if given[0] == "goal":
+            return self.goal(node)
+        if self.scalar(node) is not True:
+            self.fail(node, f"cancel must be true (got {node.value!r}; leave it out otherwise)")
+        return Cancel()
+
+    def plan(self, node: yaml.Node) -> Plan:
+        if not isinstance(node, yaml.SequenceNode) or not node.value:
+            self.fail(node, "plan must be a non-empty list of footholds {side, x, y, yaw}")
+        footholds: list[Foothold] = []
+        for item in node.value:
+            keys = self.mapping(item, "a foothold", _FOOTHOLD_KEYS)
+            for name in ("side", "x", "y"):
+                if name not in keys:
+                    self.fail(item, f"foothold without '{name}'")
+            label = self.string(keys["side"])
+            if label not in SIDE_NAMES:
+                self.fail(keys["side"], f"side must be {' or '.join(SIDE_NAMES)} (got {label!r})")
+            side = SIDE_NAMES[label]
+            if footholds and side is footholds[-1].side:
+                self.fail(item, f"the {label} foot twice in a row: sides alternate")
+            footholds.append(Foothold(side, *self.pose(keys)))
+        return Plan(tuple(footholds))
+
+    def goal(self, node: yaml.Node) -> Goal:
+        keys = self.mapping(node, "a goal", _GOAL_KEYS)
+        for name in ("x", "y", "frame"):
+            if name not in keys:
+                self.fail(node, f"goal without '{name}'")
+        frame = self.string(keys["frame"])
+        if frame not in GOAL_FRAMES:
+            self.fail(keys["frame"], f"frame must be {' or '.join(GOAL_FRAMES)} (got {frame!r})")
+        tolerances = {
+            name: self.number(keys[name], name, 0.0, high)
+            for name, high in (("position_tolerance", math.inf), ("yaw_tolerance", math.pi))
+            if name in keys
+        }
+        return Goal(*self.pose(keys), frame, **tolerances)
+
+    def pose(self, keys: dict[str, yaml.Node]) -> tuple[float, float, float]:
+        """x, y [m] and yaw [rad] (0 when left out) of a foothold or a goal."""
+        x, y = (self.number(keys[name], name, -math.inf) for name in ("x", "y"))
+        yaw = self.number(keys["yaw"], "yaw [rad]", -_MAX_YAW, _MAX_YAW) if "yaw" in keys else 0.0
+        return x, y, yaw
 
     def buttons(self, node: yaml.Node) -> tuple[str | int, ...]:
         if not isinstance(node, yaml.SequenceNode):

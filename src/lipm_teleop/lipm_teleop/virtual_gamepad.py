@@ -15,6 +15,8 @@ from .scenario import RATE
 NODE_NAME = "virtual_gamepad"
 SCENARIO_DIR = CONFIG_DIR / "scenarios"
 DEFAULT_SCENARIO = "paper_experiment"
+RESULT_TIMEOUT = 60.0
+"""[s] default wait for a goal's result after the scenario ends (walk_demo allows for it)."""
 
 SPECS: tuple[ParamSpec, ...] = (
     ParamSpec(
@@ -30,13 +32,27 @@ SPECS: tuple[ParamSpec, ...] = (
     ParamSpec("rate", RATE, "[Hz] Joy publication rate", low=1.0, high=1000.0, read_only=True),
     ParamSpec(
         "wait_for_subscriber", 10.0,
-        "[s] wait this long for a subscriber on joy before playing (0: start at once)",
+        "[s] wait this long for the subscribers (min_subscribers) before playing "
+        "(0: start at once)",
         low=0.0, high=600.0, read_only=True,
     ),
     ParamSpec(
         "min_subscribers", 1,
-        "play once joy has this many subscribers (e.g. 2: teleop and a recorder)",
+        "play once joy, and footstep_plan for a scenario with plans, has this many subscribers "
+        "(e.g. 2: the walk's node and a recorder)",
         low=1, high=100, read_only=True,
+    ),
+    ParamSpec(
+        "server_timeout", 10.0,
+        "[s] a scenario with goals waits this long for the walk_to action server before playing; "
+        "without one the node exits 1",
+        low=0.0, high=600.0, read_only=True,
+    ),
+    ParamSpec(
+        "result_timeout", RESULT_TIMEOUT,
+        "[s] after the scenario, wait this long for the result of a goal still active, then "
+        "cancel it and exit",
+        low=0.0, high=3600.0, read_only=True,
     ),
 )
 
@@ -48,6 +64,8 @@ class VirtualGamepadParams:
     rate: float
     wait_for_subscriber: float
     min_subscribers: int
+    server_timeout: float
+    result_timeout: float
 
     @classmethod
     def from_values(cls, values: Mapping[str, Any]) -> VirtualGamepadParams:
