@@ -1,5 +1,8 @@
 """Scenario files: parsing, refusal with line numbers, rendering, and the shipped scenarios."""
 
+import itertools
+import math
+
 import pytest
 
 from lipm_common.sides import Side
@@ -17,6 +20,10 @@ from lipm_teleop.scenario import (
     parse_scenario,
     render,
 )
+from lipm_walk_gen.footstep_plan import PlannedStep, check_plan, relative
+from lipm_walk_gen.generator import WalkGenerator
+from lipm_walk_gen.params import WalkParams
+from lipm_walk_gen.walk_to import plan_to, walking_frame
 
 pytestmark = pytest.mark.unit
 
@@ -198,3 +205,63 @@ def test_the_gamepad_scenarios_carry_no_events(name: str) -> None:
     assert scenario.events == ()
     assert not any(scenario.has(kind) for kind in (Plan, Goal, Cancel))
 
+
+PARAMS = WalkParams.defaults()
+
+
+def _planned(plan: Plan) -> list[PlannedStep]:
+    return [PlannedStep(f.side, (f.x, f.y, f.yaw)) for f in plan.footholds]
+
+
+def _walk_until_at_rest(gen: WalkGenerator, t: float) -> float:
+    """Sample at the node's rate from t on; the pattern time at which the walk is at rest."""
+    k = math.ceil(t * PARAMS.rate)
+    while True:
+        gen.sample(k / PARAMS.rate)
+        if gen.is_at_rest:
+            return k / PARAMS.rate
+        k += 1
+
+
+def _in_odom(goal: Goal, frame: tuple[float, float, float]) -> tuple[float, float, float]:
+    if goal.frame == "odom":
+        return goal.x, goal.y, goal.yaw
+    x, y, yaw = frame
+    c, s = math.cos(yaw), math.sin(yaw)
+    return x + c * goal.x - s * goal.y, y + s * goal.x + c * goal.y, yaw + goal.yaw
+
+
+def test_plans_and_goals_is_walkable_and_each_event_finds_the_walk_at_rest() -> None:
+    """The shipped demo's plan passes check_plan from the start stance (the walk generator would
+    refuse it otherwise), and on the pattern clock each event comes after the walk that the one
+    before set off has come to rest, so no goal cuts the plan or the other goal short."""
+    scenario = load_scenario(SCENARIOS / "plans_and_goals.yaml")
+    events = scenario.events
+    assert [type(f.event) for f in events] == [Plan, Goal, Goal]
+    plan = events[0].event
+    assert isinstance(plan, Plan) and len(plan.footholds) == 12
+    steps = _planned(plan)
+    gen = WalkGenerator(PARAMS)  # at rest at the origin, as walk_demo starts it
+    feet, first_side = gen.stance_after_fixed()
+    assert feet == {Side.LEFT: (0.0, 0.085, 0.0), Side.RIGHT: (0.0, -0.085, 0.0)}
+    check_plan(steps, feet, first_side, PARAMS)
+    yaws = [step.pose[2] for step in steps]
+    assert max(yaws) >= 0.5 and yaws[-1] == 0.0  # turns left, then back right
+    sideways = [abs(relative(a.pose, b.pose)[1]) for a, b in itertools.pairwise(steps)]
+    assert max(sideways) > PARAMS.step_width + PARAMS.max_stride_y  # a sidestep out
+    (lx, ly, _), (rx, ry, _) = (s.pose for s in steps[-2:])
+    assert math.hypot(lx - rx, ly - ry) == pytest.approx(PARAMS.step_width)  # side by side
+    at_rest = 0.0
+    for frame in events:
+        assert frame.time > at_rest, f"line {frame.line}: the walk is still going"
+        gen.sample(frame.time)
+        feet, first_side = gen.stance_after_fixed()
+        assert gen.is_at_rest and first_side is None
+        if isinstance(frame.event, Plan):
+            gen.set_plan(_planned(frame.event))
+        else:
+            assert isinstance(frame.event, Goal)
+            goal = _in_odom(frame.event, walking_frame(feet))
+            gen.set_plan(plan_to(goal, feet, None, PARAMS))
+        at_rest = _walk_until_at_rest(gen, frame.time)
+    assert at_rest < scenario.duration

@@ -17,7 +17,7 @@ arguments:
     default: ""
     description: >-
       play this scenario with virtual_gamepad instead of a gamepad: a name in
-      lipm_teleop/config/scenarios (paper_experiment, circle) or a scenario file
+      lipm_teleop/config/scenarios (paper_experiment, circle, plans_and_goals) or a scenario file
   sim:
     default: "false"
     description: walk the MuJoCo simulation of the robot (lipm_sim's simulator), on its clock
