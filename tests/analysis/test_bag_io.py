@@ -8,9 +8,16 @@ import numpy as np
 import pytest
 import yaml
 from rosbags.highlevel import AnyReader
-from walk_bags import COM_OFFSET, ORIGIN_NS, RECEIVE_DELAY_NS, STEPS, STRIDES
+from walk_bags import COM_OFFSET, ORIGIN_NS, PLAN_TIME, RECEIVE_DELAY_NS, STEPS, STRIDES
 
-from lipm_analysis.bag_io import SIM_TOPICS, WALK_TOPICS, bag_writer, read_bag, walk_since
+from lipm_analysis.bag_io import (
+    PLAN_TOPICS,
+    SIM_TOPICS,
+    WALK_TOPICS,
+    bag_writer,
+    read_bag,
+    walk_since,
+)
 from lipm_common.sides import Side, Support
 
 pytestmark = pytest.mark.unit
@@ -94,3 +101,17 @@ def test_a_simulated_run_reads_on_its_own_clock(sim_bag: Path, walk_bag: Path):
     assert np.allclose(bag.true_com.position - bag.walk.com, COM_OFFSET)
     assert bag.measured_zmp is not None and bag.true_zmp is not None
     assert plain.true_base is None and plain.measured_zmp is None and plain.commanded is None
+
+
+def test_footstep_plans_read_back_as_rows_and_are_walked(plan_bag: Path, walk_bag: Path):
+    bag = read_bag(plan_bag)
+    assert read_bag(walk_bag).plans == ()  # no footstep_plan in the bag: no plans
+    assert bag.counts[f"/{next(iter(PLAN_TOPICS))}"] == 1
+    (plan,) = bag.plans
+    assert plan.receive == pytest.approx(PLAN_TIME)  # from the first Joy, received with it
+    rows = plan.footholds
+    assert rows.shape == (5, 4) and list(rows[:, 3]) == [Side.LEFT, Side.RIGHT] * 2 + [Side.LEFT]
+    # the generator walks a plan exactly: the footholds landed are the planned ones
+    walked = np.array([(*f.position[:2], f.yaw, f.side) for f in bag.footholds])
+    assert np.allclose(walked, rows, atol=1e-9)
+    assert len(set(np.round(rows[:, 2], 6))) > 2  # it turns

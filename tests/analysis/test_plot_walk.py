@@ -4,10 +4,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 from walk_bags import STEPS
 
-from lipm_analysis.plot_walk import main, write_outputs
+from lipm_analysis import plot_walk
+from lipm_analysis.bag_io import read_bag
+from lipm_analysis.plot_walk import main, planned_rows, write_outputs
 
 pytestmark = pytest.mark.unit
 
@@ -82,3 +85,27 @@ def test_check_passes_the_generators_walk_and_catches_a_broken_one(
     with pytest.raises(SystemExit):
         main([str(broken), "--check", "--params", str(params)])
     assert "no walk_generator" in capsys.readouterr().err
+
+
+def test_the_top_view_outlines_the_recorded_plan_over_the_walked_soles(
+    plan_bag: Path, walk_bag: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    drawn = []
+
+    def keep(*args, **kwargs):
+        drawn.append(plot_top_view(*args, **kwargs))
+        return drawn[-1]
+
+    plot_top_view = plot_walk.plot_top_view
+    monkeypatch.setattr(plot_walk, "plot_top_view", keep)
+    write_outputs(plan_bag, tmp_path, "plan walk")
+    ax = drawn[0].axes[0]
+    planned = planned_rows(read_bag(plan_bag))
+    assert planned is not None and len(planned) == 5
+    outlines = [p.get_xy()[:4] for p in ax.patches if not p.get_fill()]
+    soles = [p.get_xy()[:4] for p in ax.patches if p.get_fill()]
+    assert len(outlines) == len(planned) and len(soles) == len(planned) + 2  # + the start
+    for outline in outlines:  # each planned sole is where a sole was walked
+        assert any(np.allclose(outline, sole, atol=1e-9) for sole in soles)
+    assert "dashed: the 5 footholds of 1 footstep plan" in ax.get_title().replace("\n", " ")
+    assert planned_rows(read_bag(walk_bag)) is None

@@ -5,12 +5,13 @@ them) under their receive time, with the message definitions of a typestore that
 ``lipm_msgs`` (registered from its ``.msg`` files), so ``ros2 bag info/play`` can use the bag.
 
 Reading: ``read_bag`` turns a bag into plain arrays: the ``walk_target`` samples as a
-``WalkRecording`` plus the joint states, base poses, Joy input, step commands, footholds and
-diagnostics, and those of a simulated run (``SIM_TOPICS``: the stabilizer's joint targets, its
-measured ZMP, the simulator's ground truth). It takes the types from the bag's own definitions
-(any bag ``ros2 bag record`` wrote since Iron has them) and falls back to the typestore for bags
-without. Topics are matched by their last name component (``ground_truth/...`` by the last
-two), so a namespaced recording reads too; a missing topic is empty.
+``WalkRecording`` plus the joint states, base poses, Joy input, step commands, footholds,
+footstep plans and diagnostics, and those of a simulated run (``SIM_TOPICS``: the stabilizer's
+joint targets, its measured ZMP, the simulator's ground truth). It takes the types from the
+bag's own definitions (any bag ``ros2 bag record`` wrote since Iron has them) and falls back to
+the typestore for bags without. Topics are matched by their last name component
+(``ground_truth/...`` by the last two), so a namespaced recording reads too; a missing topic is
+empty.
 All times are seconds from the first Joy message: the start of the gamepad input (in a bag
 without Joy, from the first ``walk_target`` stamp); what was recorded before has t < 0. Receive
 times count from its arrival. Header stamps count from it too when they are on the receive
@@ -50,6 +51,10 @@ WALK_TOPICS: dict[str, str] = {
     "/diagnostics": "diagnostic_msgs/msg/DiagnosticArray",
 }
 
+#: The footstep plans given to the walk generator: a demo records them whatever its scenario (a
+#: bag of a scenario without plans has the topic with no message).
+PLAN_TOPICS: dict[str, str] = {"footstep_plan": "lipm_msgs/msg/FootstepPlan"}
+
 #: What a run with the simulator adds: the stabilizer's joint targets (its ``joint_states``
 #: remapped; ``joint_states`` is then the simulator's measurement), its ZMP from the foot
 #: wrenches, and the simulator's ground truth.
@@ -60,7 +65,7 @@ SIM_TOPICS: dict[str, str] = {
     "ground_truth/com": "geometry_msgs/msg/PointStamped",
     "ground_truth/zmp": "geometry_msgs/msg/PointStamped",
 }
-_ROLES = {**WALK_TOPICS, **SIM_TOPICS}
+_ROLES = {**WALK_TOPICS, **PLAN_TOPICS, **SIM_TOPICS}
 #: Header stamps this far from their receive time are on another clock than the recorder's.
 OTHER_CLOCK = 3600.0  # [s]
 
@@ -204,6 +209,15 @@ class Foothold:
 
 
 @dataclass(frozen=True)
+class Plan:
+    """One footstep_plan message: when it came [s] and its footholds as (K, 4) rows (x, y, yaw,
+    side), next first, in its frame (the walk's)."""
+
+    receive: float
+    footholds: np.ndarray
+
+
+@dataclass(frozen=True)
 class Diagnostic:
     receive: float
     name: str
@@ -226,6 +240,7 @@ class WalkBag:
     joy: JoyInput | None
     commands: Commands | None
     footholds: tuple[Foothold, ...] = ()  # by index, every foothold any footsteps message held
+    plans: tuple[Plan, ...] = ()  # footstep_plan messages in arrival order
     diagnostics: tuple[Diagnostic, ...] = field(default_factory=tuple)
     sim_clock: bool = False  # stamps on another clock (simulated time), from the first Joy's
     commanded: JointStates | None = None  # joint_command: the stabilizer's targets
@@ -356,6 +371,20 @@ def _footholds(rows: list[tuple[int, Any]], origin: _Origin) -> tuple[Foothold, 
     return tuple(found[k] for k in sorted(found))
 
 
+def _plans(rows: list[tuple[int, Any]], origin: _Origin) -> tuple[Plan, ...]:
+    return tuple(
+        Plan(
+            receive=(receive_ns - origin.receive) * 1e-9,
+            footholds=np.array([
+                (s.pose.position.x, s.pose.position.y,
+                 float(heading(np.array(_xyzw(s.pose.orientation)))), s.side)
+                for s in msg.footsteps
+            ], dtype=float).reshape(-1, 4),
+        )
+        for receive_ns, msg in rows
+    )
+
+
 def _origin(by_role: dict[str, list[tuple[int, Any]]]) -> _Origin:
     """t = 0: the first Joy received (without Joy: the first walk_target's stamp); stamps on
     another clock count from the stamp of that same message."""
@@ -372,8 +401,8 @@ def _origin(by_role: dict[str, list[tuple[int, Any]]]) -> _Origin:
 
 
 def read_bag(path: Path) -> WalkBag:
-    """Read a rosbag2 directory (or file) holding some or all of ``WALK_TOPICS`` and
-    ``SIM_TOPICS``."""
+    """Read a rosbag2 directory (or file) holding some or all of ``WALK_TOPICS``,
+    ``PLAN_TOPICS`` and ``SIM_TOPICS``."""
     by_role, counts = _messages(Path(path))
     origin = _origin(by_role)
 
@@ -421,6 +450,7 @@ def read_bag(path: Path) -> WalkBag:
         joy=joy,
         commands=commands,
         footholds=_footholds(by_role.get("footsteps", []), origin),
+        plans=_plans(by_role.get("footstep_plan", []), origin),
         diagnostics=diagnostics,
         sim_clock=origin.other_clock,
         commanded=read("joint_command", _joints),

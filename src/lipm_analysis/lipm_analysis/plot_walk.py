@@ -6,6 +6,7 @@
 Reads the bag with ``rosbags`` (no ROS needed; a bag of ``ros2 bag record`` too) and writes
 ``walk_topview.png`` (like the paper's Fig. 12), ``walk_timeseries.png`` (like Fig. 5),
 ``walk_robot.png`` (the robot's forward kinematics at several instants) and ``summary.txt``.
+The top view outlines the footholds of every recorded ``footstep_plan`` over those walked.
 A picture whose topics are missing is skipped with a note; the summary says what it lacks. A
 simulated run's bag (``walk_demo --sim``) adds the measured ZMP and the ground-truth CoM to the
 plots, draws the simulated robot (measured joints, ground-truth base) and its figures of merit
@@ -55,6 +56,13 @@ def foothold_rows(bag: WalkBag) -> np.ndarray:
     """(K, 4) rows (x, y, yaw, side): the feet at the start, then every foothold."""
     feet = [*(start_feet(bag) or ()), *bag.footholds]
     return np.array([(*f.position[:2], f.yaw, f.side) for f in feet]).reshape(-1, 4)
+
+
+def planned_rows(bag: WalkBag) -> np.ndarray | None:
+    """(K, 4) rows (x, y, yaw, side) of every footstep plan's footholds; None without plans."""
+    if not bag.plans:
+        return None
+    return np.concatenate([plan.footholds for plan in bag.plans])
 
 
 def snapshot_samples(support: np.ndarray, phase: np.ndarray, step_index: np.ndarray,
@@ -129,10 +137,14 @@ def write_outputs(
         walk = walk_since(bag.walk, 0.0)  # from the first Joy message on
         measured = {"measured_zmp": _trace(bag.measured_zmp), "true_com": _trace(bag.true_com)}
         extra = " measured ZMP, ground-truth CoM," if bag.true_com is not None else ""
+        planned = planned_rows(bag)
+        plans = (f"; dashed: the {len(planned)} footholds of {len(bag.plans)} footstep plan"
+                 f"{'s' if len(bag.plans) > 1 else ''}" if planned is not None else "")
         top = plot_top_view(
             walk, foothold_rows(bag), params.foot_length, params.foot_width,
             f"{label}: CoM, ZMP reference,{extra} footholds from above (like Fig. 12), {steps} "
-            "steps\nsoles numbered 0-1 at the start, then in step order", **measured,
+            f"steps\nsoles numbered 0-1 at the start, then in step order{plans}", **measured,
+            planned=planned,
         )
         top.savefig(output / "walk_topview.png", dpi=DPI)
         series = plot_time_series(

@@ -3,7 +3,8 @@
 ``plot_top_view`` is the paper's Fig. 12 (CoM path, footholds, ZMP seen from above) and
 ``plot_time_series`` its Fig. 5 (x/y position and velocity against time, support phases
 shaded). Both take a ``WalkRecording`` (arrays, fillable from a rosbag of walk_target) and the
-footholds as (x, y, yaw, side) rows, so a ``plot_walk`` tool can feed them from a bag; a
+footholds as (x, y, yaw, side) rows, so a ``plot_walk`` tool can feed them from a bag (the top
+view also the footholds a footstep plan asked for, outlined over those walked); a
 simulated walk adds measured ``Trace``s beside the references (the ZMP from the foot wrenches,
 the ground-truth CoM). They build ``Figure`` objects without pyplot, so no backend is chosen
 behind the caller's back.
@@ -28,6 +29,8 @@ SIDE_COLOURS = {Side.LEFT: "tab:blue", Side.RIGHT: "tab:red"}
 SUPPORT_COLOURS = {Support.DOUBLE: "0.85", Support.LEFT: "#cfe0f3", Support.RIGHT: "#f6d0d0"}
 MEASURED_ZMP: dict[str, Any] = {"color": "tab:purple", "alpha": 0.7}
 TRUE_COM: dict[str, Any] = {"color": "tab:orange"}
+PLANNED_SOLE: dict[str, Any] = {"fill": False, "ls": "--", "lw": 1.3}
+"""A planned foothold: only the outline, so the sole walked shows through where they agree."""
 
 
 @dataclass(frozen=True)
@@ -46,21 +49,24 @@ def plot_top_view(
     title: str,
     measured_zmp: Trace | None = None,
     true_com: Trace | None = None,
+    planned: np.ndarray | None = None,
 ) -> Figure:
     """CoM path, ZMP and sole rectangles seen from above (left blue, right red), and the
-    measured ZMP and ground-truth CoM when given.
+    measured ZMP, ground-truth CoM and planned footholds (dashed outlines) when given.
 
     ``footholds``: (K, 4) rows (x, y, yaw, side) with side 1 = LEFT, 2 = RIGHT, including the
-    feet at the start if they should be drawn.
+    feet at the start if they should be drawn; ``planned``: rows of the same layout.
     """
     fig = Figure(figsize=(8.0, 7.0), layout="constrained")
     ax = fig.subplots()
     for k, (x, y, yaw, side) in enumerate(footholds):
-        sole = corners(np.array([x, y]), np.array(yaw), foot_length, foot_width)
         colour = SIDE_COLOURS[Side(int(side))]
-        ax.add_patch(Polygon(sole, closed=True, facecolor=colour, alpha=0.18, edgecolor=colour,
-                             lw=1.0))
+        ax.add_patch(Polygon(_sole(x, y, yaw, foot_length, foot_width), closed=True,
+                             facecolor=colour, alpha=0.18, edgecolor=colour, lw=1.0))
         ax.annotate(str(k), (x, y), ha="center", va="center", fontsize=7, color=colour)
+    for x, y, yaw, side in planned if planned is not None else ():
+        ax.add_patch(Polygon(_sole(x, y, yaw, foot_length, foot_width), closed=True,
+                             edgecolor=SIDE_COLOURS[Side(int(side))], **PLANNED_SOLE))
     ax.plot(rec.zmp[:, 0], rec.zmp[:, 1], color="tab:green", lw=0.9, label="ZMP (reference)")
     if measured_zmp is not None:
         ax.plot(measured_zmp.xyz[:, 0], measured_zmp.xyz[:, 1], lw=0.6,
@@ -72,6 +78,9 @@ def plot_top_view(
                 label="CoM (ground truth)", **TRUE_COM)
     ax.plot([], [], color=SIDE_COLOURS[Side.LEFT], lw=6, alpha=0.3, label="left sole")
     ax.plot([], [], color=SIDE_COLOURS[Side.RIGHT], lw=6, alpha=0.3, label="right sole")
+    if planned is not None and len(planned):
+        ax.plot([], [], color="0.3", ls=PLANNED_SOLE["ls"], lw=PLANNED_SOLE["lw"],
+                label="planned sole (footstep_plan)")
     ax.set_aspect("equal")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
@@ -79,6 +88,10 @@ def plot_top_view(
     ax.grid(True, lw=0.3)
     ax.legend(loc="best", fontsize=9)
     return fig
+
+
+def _sole(x: float, y: float, yaw: float, foot_length: float, foot_width: float) -> np.ndarray:
+    return corners(np.array([x, y]), np.array(yaw), foot_length, foot_width)
 
 
 def _wrapped(title: str, width: int) -> str:
