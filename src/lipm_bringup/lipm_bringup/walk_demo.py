@@ -2,8 +2,9 @@
 
 Starts ``stabilizer``, ``walk_generator`` and ``teleop`` (the walk graph of
 ``config/walk_graph.yaml``, as the launch file starts it) in a ROS domain of its own, records
-the walk topics into a rosbag2 bag from raw subscriptions, then starts ``virtual_gamepad`` with
-the scenario. When the gamepad has played it (it exits), every started process is stopped (also on
+the walk topics (and ``footstep_plan``) into a rosbag2 bag from raw subscriptions, then starts
+``virtual_gamepad`` with the scenario. When the gamepad has played it (it exits; after a
+scenario's goal, once the goal has its result), every started process is stopped (also on
 Ctrl-C, SIGTERM or a failure: SIGINT to each process group, SIGKILL after a grace period) and
 ``plot_walk`` draws the bag into the output directory.
 
@@ -12,7 +13,7 @@ stabilizer's targets go to its servo as ``joint_command``, the nodes run on its 
 bag adds ``SIM_TOPICS`` (the stabilizer's targets and measured ZMP, the ground truth) and the
 gamepad waits until the simulated robot has taken up the stabilizer's posture (``SIM_SETTLE``).
 
-    walk_demo [--scenario paper_experiment|circle|FILE] [--output demo_output] [--sim]
+    walk_demo [--scenario paper_experiment|circle|plans_and_goals|FILE] [--output DIR] [--sim]
 """
 
 from __future__ import annotations
@@ -41,17 +42,17 @@ from rclpy.serialization import deserialize_message
 from rclpy.signals import SignalHandlerOptions
 
 from lipm_analysis import plot_walk
-from lipm_analysis.bag_io import SIM_TOPICS, WALK_TOPICS, BagWriter, bag_writer
+from lipm_analysis.bag_io import PLAN_TOPICS, SIM_TOPICS, WALK_TOPICS, BagWriter, bag_writer
 from lipm_bringup.dds import localhost_env
 from lipm_bringup.graph import NodeSpec, load_graph
 from lipm_teleop.params import DEFAULT_PROFILE
-from lipm_teleop.scenario import ScenarioError, load_scenario
-from lipm_teleop.virtual_gamepad import DEFAULT_SCENARIO, scenario_path
+from lipm_teleop.scenario import Goal, ScenarioError, load_scenario
+from lipm_teleop.virtual_gamepad import DEFAULT_SCENARIO, RESULT_TIMEOUT, scenario_path
 
 BAG_NAME = "walk_demo_bag"
 READY_TIMEOUT = 60.0  # [s] for the nodes to come up (the stabilizer loads the robot)
 STOP_GRACE = 5.0  # [s] between SIGINT and SIGKILL
-GAMEPAD_SLACK = 30.0  # [s] beyond the scenario's duration before the run counts as hung
+GAMEPAD_SLACK = 30.0  # [s] beyond the gamepad's longest run before the run counts as hung
 PROGRESS_PERIOD = 1.0  # [s]
 # [s] of stabilizer output before the gamepad plays, with the simulator: the simulated servo
 # blends from the posture it holds to the commanded one over its start_blend_time (1 s).
@@ -267,10 +268,11 @@ def _wait_for_graph(recorder: Recorder, processes: Processes, names: set[str]) -
 
 def record(
     scenario: Path, duration: float, bag: Path, profile: str, domain: int, sim: bool = False,
-    real_time_factor: float = 1.0,
+    real_time_factor: float = 1.0, result_wait: float = 0.0,
 ) -> None:
     """Run the graph (with the simulator at ``real_time_factor`` if ``sim``) with the scenario
-    and record it into ``bag``; stop everything after."""
+    and record it into ``bag``; stop everything after. ``result_wait``: [s] the gamepad may
+    play on beyond the scenario's ``duration`` (for a goal's result)."""
     env = {**os.environ, **localhost_env(domain)}  # this machine only, over UDP (``dds``)
     os.environ.update(env)  # this process's recorder joins the same domain
     log_dir = bag.parent / "logs"
@@ -279,7 +281,7 @@ def record(
     context = Context()
     rclpy.init(context=context, signal_handler_options=SignalHandlerOptions.NO)
     try:
-        topics = {**WALK_TOPICS, **SIM_TOPICS} if sim else WALK_TOPICS
+        topics = {**WALK_TOPICS, **PLAN_TOPICS, **(SIM_TOPICS if sim else {})}
         with bag_writer(bag, topics) as writer:
             output, settle = ("joint_command", round(SIM_SETTLE * TARGET_RATE)) if sim else (
                 "joint_states", 1)
@@ -290,15 +292,17 @@ def record(
                     processes.start(spec)
                 _wait_for_graph(recorder, processes, {spec.executable for spec in nodes})
                 print(f"[walk_demo] nodes up (ROS_DOMAIN_ID={domain}); playing {scenario}")
-                # Teleop and the recorder: the bag holds the scenario's Joy from its start.
+                # Teleop (on joy) or walk_generator (on footstep_plan), and the recorder: the
+                # bag holds the scenario from its start.
                 gamepad = processes.start(gamepad_spec.with_params(("min_subscribers", "2")))
                 progress = Progress(sys.stdout, duration)
-                deadline = time.monotonic() + duration / real_time_factor + GAMEPAD_SLACK
+                longest = (duration + result_wait) / real_time_factor
+                deadline = time.monotonic() + longest + GAMEPAD_SLACK
                 while gamepad.popen.poll() is None:
                     processes.check_alive(except_for=gamepad)
                     if time.monotonic() > deadline:
                         raise DemoError(f"virtual_gamepad still running after "
-                                        f"{duration / real_time_factor:g} s")
+                                        f"{longest:g} s")
                     recorder.spin_once()
                     progress.update(writer, recorder)
                 progress.update(writer, recorder, force=True)
@@ -348,7 +352,7 @@ def main(argv: list[str] | None = None) -> int:
         parser.error("--domain-id must be in 0..232 (the ROS 2 domain ids)")
     scenario = scenario_path(args.scenario).resolve()
     try:
-        duration = load_scenario(scenario).duration
+        played = load_scenario(scenario)
     except ScenarioError as err:
         print(f"walk_demo: {err}", file=sys.stderr)
         return 2
@@ -363,8 +367,8 @@ def main(argv: list[str] | None = None) -> int:
     signal.signal(signal.SIGINT, _interrupt)
     began = time.monotonic()
     try:
-        record(scenario, duration, bag, args.profile, domain, args.sim,
-               args.real_time_factor)
+        record(scenario, played.duration, bag, args.profile, domain, args.sim,
+               args.real_time_factor, RESULT_TIMEOUT if played.has(Goal) else 0.0)
     except Interrupted as stop:
         print(f"\nwalk_demo: stopped by {stop}; every started process is stopped. "
               f"Partial recording: {bag}", file=sys.stderr)
