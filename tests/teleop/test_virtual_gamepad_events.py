@@ -21,7 +21,7 @@ from ros_harness import NodeProcess, NodeProcesses
 pytestmark = pytest.mark.ros
 
 EVENTS = """\
-duration: 1.5
+duration: 2.0
 frames:
   - time: 0.0
   - time: 0.2
@@ -30,9 +30,9 @@ frames:
       - {side: left, x: 0.1, y: 0.085}
   - time: 0.4
     goal: {x: 1.0, y: 0.5, yaw: 0.5, frame: base_link, position_tolerance: 0.05}
-  - time: 0.8
-    cancel: true
   - time: 1.0
+    cancel: true
+  - time: 1.4
     goal: {x: 2.0, y: 0.0, yaw: -1.0, frame: odom}
 """
 

@@ -73,6 +73,8 @@ class GoalClient:
         self._client = ActionClient(node, WalkTo, "walk_to")
         self._throttle = Throttle(FEEDBACK_PERIOD)
         self._active: ClientGoalHandle | None = None
+        self._answers = 0  # goals sent that the server has not accepted or rejected yet
+        self._cancel_on_accept = False
         self.pending = 0
         """Goals sent whose result has not come (the walk they set off may still go on)."""
 
@@ -87,6 +89,7 @@ class GoalClient:
             position_tolerance=goal.position_tolerance, yaw_tolerance=goal.yaw_tolerance,
         )
         self.pending += 1
+        self._answers += 1
         self._node.get_logger().info(f"sending the {label}")
         future = self._client.send_goal_async(
             request, feedback_callback=partial(self._on_feedback, label)
@@ -94,19 +97,29 @@ class GoalClient:
         future.add_done_callback(partial(self._on_response, label))
 
     def cancel(self) -> bool:
-        """Ask the server to cancel the goal in progress; False when none is."""
-        if self._active is None:
+        """Ask the server to cancel the goal in progress (the newest one sent: once accepted,
+        if its answer is still on its way); False when there is none."""
+        if self._answers:
+            self._cancel_on_accept = True
+        elif self._active is not None:
+            self._active.cancel_goal_async()
+        else:
             return False
-        self._active.cancel_goal_async()
         return True
 
     def _on_response(self, label: str, future: Future) -> None:
         handle: ClientGoalHandle = future.result()
+        self._answers -= 1
+        cancel = False
+        if not self._answers:  # the newest goal's answer: a cancel asked meanwhile is for it
+            cancel, self._cancel_on_accept = self._cancel_on_accept, False
         if not handle.accepted:
             self.pending -= 1
             self._node.get_logger().warn(f"the {label} was rejected")
             return
         self._active = handle
+        if cancel:
+            handle.cancel_goal_async()
         handle.get_result_async().add_done_callback(partial(self._on_result, label, handle))
 
     def _on_feedback(self, label: str, message: WalkTo.Impl.FeedbackMessage) -> None:
