@@ -47,7 +47,7 @@ def test_rest_motion_ends_at_rest_with_the_zmp_inside_the_feet(
     midpoint = (0.3, -0.2)
     c, s = math.cos(yaw), math.sin(yaw)
     com = (midpoint[0] + c * x0 - s * y0, midpoint[1] + s * x0 + c * y0)
-    motion = rest_motion(1.0, com, (vx, vy), midpoint, yaw, TIMING, P)
+    motion, _ = rest_motion(1.0, com, (vx, vy), midpoint, yaw, TIMING, P)
     assert any(motion.duration == f * P.weight_shift_time for f in REST_DURATION_FACTORS)
     (ex, ey), (evx, evy) = motion.end_state()
     assert (ex, ey) == pytest.approx(midpoint, abs=1e-9)

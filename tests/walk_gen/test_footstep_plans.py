@@ -20,9 +20,9 @@ from lipm_walk_gen.footstep_plan import PlanError, PlannedStep, check_plan
 from lipm_walk_gen.generator import WalkGenerator
 from lipm_walk_gen.params import WalkParams
 from lipm_walk_gen.pattern import Footstep
-from lipm_walk_gen.rotation import heading
+from lipm_walk_gen.rotation import heading, wrap_angle
 from lipm_walk_gen.sources import CommandFilter
-from lipm_walk_gen.walk_to import compose, plan_to, pose_error, walking_frame
+from lipm_walk_gen.walk_to import compose, foot_at, plan_to, pose_error, walking_frame
 
 pytestmark = pytest.mark.unit
 
@@ -119,17 +119,18 @@ def test_a_refused_plan_leaves_the_walk_unchanged() -> None:
     gen, reference = WalkGenerator(TALOS), WalkGenerator(TALOS)
     for g in (gen, reference):
         g.set_plan(PLAN)
-    t, ours, theirs = 0.0, [], []
-    while not reference.is_at_rest:
-        if abs(t - 2.0) < 1e-9:
+    ours, theirs, refused = [], [], 0
+    for k in range(int(30.0 * TALOS.rate)):
+        if k == 400:  # 2 s in, mid-walk
             feet, first = gen.stance_after_fixed()
             bad = plan_to((2.0, 0.0, 0.0), feet, first, TALOS)
             bad[3] = PlannedStep(bad[3].side, (9.0, 9.0, 0.0))
-            with pytest.raises(PlanError):
+            with pytest.raises(PlanError) as info:
                 gen.set_plan(bad)
-        ours.append(gen.sample(t).com)
-        theirs.append(reference.sample(t).com)
-        t = round(t + 1.0 / TALOS.rate, 9)
+            refused = info.value.index
+        ours.append(gen.sample(k / TALOS.rate).com)
+        theirs.append(reference.sample(k / TALOS.rate).com)
+    assert refused == 3 and reference.is_at_rest
     assert np.array_equal(ours, theirs) and gen.is_at_rest
 
 
@@ -213,14 +214,17 @@ def test_every_goal_plan_is_one_the_walk_accepts_and_ends_on_the_goal(x, y, yaw,
 def test_only_a_new_command_takes_the_walk_from_a_plan() -> None:
     commands = CommandFilter()
     idle, walking = STOP, StepCommand(True, 0.1)
-    assert not commands.admits(idle, plan_in_progress=True)  # a gamepad coming up idle
-    assert not commands.admits(idle, plan_in_progress=True)  # and repeating itself
-    assert commands.admits(idle, plan_in_progress=False)  # no plan: every command counts
-    assert commands.admits(walking, plan_in_progress=True)  # walk pressed
-    assert not commands.admits(walking, plan_in_progress=True)  # held
-    assert commands.admits(StepCommand(True, 0.2), plan_in_progress=True)  # a stick moved
-    assert commands.admits(idle, plan_in_progress=True)  # stop pressed after walking
-    assert commands.admits(walking, plan_in_progress=False)
+    assert commands.admits(walking)  # nothing took the walk: every command counts
+    assert commands.admits(walking)
+    commands.hold()  # a plan took it
+    assert not commands.admits(walking)  # a gamepad holding walk
+    assert commands.admits(StepCommand(True, math.nan))  # for the generator to refuse...
+    assert not commands.admits(walking)  # ...not remembered: walking is still not new
+    assert commands.admits(idle)  # stop pressed after walking
+    assert commands.admits(idle)  # released: every command counts again
+    commands.hold()
+    assert not commands.admits(idle)  # idle, repeating itself
+    assert commands.admits(StepCommand(True, 0.2))  # walk pressed, a stick moved
 
 
 def test_a_plan_that_turns_a_moving_com_too_sharply_is_counted() -> None:
@@ -234,3 +238,43 @@ def test_a_plan_that_turns_a_moving_com_too_sharply_is_counted() -> None:
     gen.set_plan(plan_to(compose(walking_frame(feet), (0.0, 0.6, 0.0)), feet, first, TALOS))
     _walk_until_rest(gen, 3.0)
     assert gen.plan_shortfalls > 0
+
+
+@pytest.mark.parametrize("count", [1, 2])
+def test_a_plan_too_short_to_stop_a_fast_walk_on_is_counted(count: int) -> None:
+    """Mid-walk at full stride, a plan that stops at once (the next foot beside the support
+    foot) or one step later: the CoM cannot stop there, and the generator says so."""
+    gen = WalkGenerator(TALOS)
+    gen.set_command(StepCommand(True, 0.25))
+    for k in range(int(3.0 * TALOS.rate)):
+        gen.sample(k / TALOS.rate)
+    feet, first = gen.stance_after_fixed()
+    assert first is not None
+    width = TALOS.step_width
+    here = compose(feet[first.other], (0.0, -0.5 * width * first.other.sign, 0.0))
+    ahead = compose(here, (0.1, 0.0, 0.0))
+    plans = {1: [PlannedStep(first, foot_at(here, first, width))],
+             2: [PlannedStep(first, foot_at(ahead, first, width)),
+                 PlannedStep(first.other, foot_at(ahead, first.other, width))]}
+    gen.set_plan(plans[count])
+    _walk_until_rest(gen, 3.0)
+    assert gen.plan_shortfalls > 0
+
+
+@settings(max_examples=12, deadline=None)
+@given(st.floats(-math.pi, math.pi), st.floats(-1.5, 1.5), st.floats(-1.5, 1.5),
+       st.floats(-math.pi, math.pi), st.integers(-1, 1))
+def test_goals_across_pi_turn_the_body_the_short_way(start, x, y, yaw, turns) -> None:
+    """Headings of the walk count on past +-pi, a plan's come wrapped (from a message's
+    quaternions): the body turns by the plan's heading change, smoothly."""
+    base = start + 2.0 * math.pi * turns
+    stance = {side: foot_at((0.0, 0.0, base), side, TALOS.step_width) for side in Side}
+    gen = WalkGenerator(TALOS, stance)
+    goal = compose((0.0, 0.0, base), (x, y, yaw))
+    steps = [PlannedStep(s.side, (*s.pose[:2], wrap_angle(s.pose[2])))
+             for s in plan_to(goal, gen.feet, None, TALOS)]
+    samples = scenarios.run_plan(gen, steps)
+    body = np.unwrap([heading(s.base_orientation) for s in samples])
+    assert abs(body[-1] - body[0] - yaw) < 1e-6
+    assert np.abs(np.diff(body)).max() < 0.01  # [rad] per 5 ms sample
+    assert violations(WalkRecording.from_samples(samples), TALOS) == []

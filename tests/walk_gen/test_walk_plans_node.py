@@ -188,3 +188,38 @@ def test_cancel_stops_within_the_stop_of_today_and_a_command_preempts(ros, nodes
     begin = len(targets)
     assert ros.wait_for(lambda: _at_rest(targets, begin - 400), timeout=30.0), proc.output()
     assert "no command for 0.5 s: stopping the walk" in proc.output()
+
+
+def test_a_goal_while_walking_stops_first_and_a_cancel_during_that_stop_ends_it(ros, nodes):
+    targets, _, proc = _start(ros, nodes)
+    client = ActionClient(ros.node, WalkTo, "walk_to")
+    gamepad = ros.publisher(StepCommand, "step_command")
+    assert client.wait_for_server(timeout_sec=10.0) and ros.wait_for_subscriber(gamepad)
+
+    def pad(seconds: float, stride: float) -> None:  # a gamepad holding walk, at 20 Hz
+        for _ in range(round(seconds * 20)):
+            gamepad.publish(StepCommand(walk=True, stride_x=stride))
+            ros.spin_for(0.05)
+
+    pad(3.0, 0.2)
+    assert targets.messages[-1].step_index >= 2, proc.output()
+    handle, feedback = _send(ros, client, 0.4, 0.3, 0.5)
+    pad(2.0, 0.2)  # held, not new: the goal keeps the walk
+    response = _result(ros, handle)
+    assert response.status == 4, (response.result.message, proc.output())  # SUCCEEDED
+    assert response.result.position_error < 0.02
+    assert feedback and feedback[-1].steps_remaining == 0
+    assert "stopping the walk first" in proc.output()
+
+    pad(3.0, 0.15)  # a new command walks again
+    moving = targets.messages[-1].step_index
+    handle, _ = _send(ros, client, 1.0, 0.0, 0.0)
+    cancel = handle.cancel_goal_async()
+    assert ros.wait_for(cancel.done, timeout=10.0)
+    pad(1.0, 0.15)  # held after the goal: the stop goes on
+    response = _result(ros, handle)
+    assert response.status == 5, (response.result.message, proc.output())  # CANCELED
+    assert targets.messages[-1].step_index - moving <= 3
+    begin = len(targets)
+    ros.spin_for(1.0)
+    assert all(m.support == WalkTarget.SUPPORT_DOUBLE for m in targets.messages[begin:])

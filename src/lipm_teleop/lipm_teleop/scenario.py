@@ -67,8 +67,8 @@ _FOOTHOLD_KEYS = {"side", "x", "y", "yaw"}
 _GOAL_KEYS = {"x", "y", "yaw", "frame", "position_tolerance", "yaw_tolerance"}
 SIDE_NAMES = {side.label: side for side in Side}
 GOAL_FRAMES = ("odom", "base_link")
-"""The frames a goal may be given in: the walk's fixed frame, or the robot's walking frame when
-the goal arrives (as lipm_msgs/action/WalkTo reads them)."""
+"""The frames a goal may be given in: the walk's fixed frame, or the robot's walking frame (as
+lipm_msgs/action/WalkTo defines them)."""
 _MAX_YAW = 2.0 * math.pi  # [rad] a larger value is most likely in degrees
 
 

@@ -43,10 +43,11 @@ class PlannedStep(NamedTuple):
 
 
 class PlanError(ValueError):
-    """A plan that cannot be walked: ``index`` is its first bad foothold."""
+    """A plan that cannot be walked: ``index`` is its first bad foothold (None: the plan as a
+    whole, e.g. its frame)."""
 
-    def __init__(self, index: int, reason: str) -> None:
-        super().__init__(f"foothold {index}: {reason}")
+    def __init__(self, index: int | None, reason: str) -> None:
+        super().__init__(f"the plan: {reason}" if index is None else f"foothold {index}: {reason}")
         self.index = index
         self.reason = reason
 
@@ -78,7 +79,7 @@ def reach_error(support: Pose2, landing: Pose2, side: Side, params: WalkParams) 
     if side.sign * dy < clearance - TOLERANCE:
         return (f"the soles would come closer than min_foot_separation "
                 f"{params.min_foot_separation:g} m")
-    if outward > 2.0 * params.max_stride_y + TOLERANCE and side.sign * dy > clearance + TOLERANCE:
+    if outward > 2.0 * params.max_stride_y + TOLERANCE:
         return (f"{outward:.4f} m sideways beyond the step width, more than twice max_stride_y "
                 f"{params.max_stride_y:g}")
     return None
@@ -107,6 +108,16 @@ def check_plan(
             raise PlanError(i, reason)
 
 
+def unwrapped(steps: Sequence[PlannedStep], feet: dict[Side, Pose2]) -> list[PlannedStep]:
+    """``steps`` with each heading within half a turn of the foothold's before it (the support
+    foot's for the first): the walk's headings count on past +-pi, a plan's may wrap."""
+    out, previous = [], feet[steps[0].side.other][2] if steps else 0.0
+    for step in steps:
+        previous += wrap_angle(step.pose[2] - previous)
+        out.append(PlannedStep(step.side, (step.pose[0], step.pose[1], previous)))
+    return out
+
+
 def plan_end_state(
     support: Pose2, landing: Pose2, after: Pose2, timing: StepTiming
 ) -> State:
@@ -121,6 +132,4 @@ def zmp_offset(
     """Where the ZMP stays, from the planned ankle ``foot``, to stand in for the eq. 17 foothold
     ``eq17``: the difference, kept inside the sole (world frame); and how far [m] the sole
     fell short of it."""
-    dx, dy = eq17[0] - foot[0], eq17[1] - foot[1]
-    offset = clip_to_sole(dx, dy, foot[2], params)
-    return offset, math.hypot(dx - offset[0], dy - offset[1])
+    return clip_to_sole(eq17[0] - foot[0], eq17[1] - foot[1], foot[2], params)

@@ -42,6 +42,7 @@ from lipm_walk_gen.footstep_plan import (
     PlannedStep,
     check_plan,
     plan_end_state,
+    unwrapped,
     zmp_offset,
 )
 from lipm_walk_gen.lipm import PlanarMotion
@@ -82,7 +83,9 @@ class _Step:
     closing: bool = False
     """The closing step of a stop: the final weight shift follows its touch-down."""
     zmp_offset: tuple[float, float] = (0.0, 0.0)
-    """ZMP offset from the ankle during the single support on this foot (capture step only)."""
+    """ZMP offset from the ankle during the single support on this foot (capture step, plans)."""
+    from_plan: bool = False
+    """Given by a plan (``set_plan``), not chosen by the generator."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -192,7 +195,7 @@ class WalkGenerator:
         """Footholds of the plan still to land (those fixed and those not yet fixed)."""
         if not self._following:
             return 0
-        return len(self._plan) + len(self._planned)
+        return len(self._plan) + sum(step.from_plan for step in self._planned)
 
     def stance_after_fixed(self) -> tuple[dict[Side, Pose2], Side | None]:
         """Where the feet stand once the footholds already fixed have landed, and the foot that
@@ -214,7 +217,7 @@ class WalkGenerator:
         feet, first_side = self.stance_after_fixed()
         check_plan(steps, feet, first_side, self.params)
         self._command = STOP
-        self._plan = deque(steps)
+        self._plan = deque(unwrapped(steps, feet))
         self._following = True
         self.plan_version += 1
         if self.is_at_rest:
@@ -236,6 +239,7 @@ class WalkGenerator:
             raise RuntimeError("restarted_with needs the generator at rest")
         gen = WalkGenerator(params)
         gen.rejected_commands, gen.clamped_commands = self.rejected_commands, self.clamped_commands
+        gen.plan_shortfalls = self.plan_shortfalls
         gen._feet = dict(self._feet)
         gen._foot_poses = {side: gen._foot_pose(pose) for side, pose in gen._feet.items()}
         gen._placed = deque(self._placed, maxlen=HISTORY)
@@ -327,7 +331,7 @@ class WalkGenerator:
             t0, mid, support[2], support[:2], (desired[2], desired[3]), self.timing, self.params
         )
         mid_single = t0 + shift.duration + 0.5 * self.timing.single_support
-        self._yaw_knots = deque([(t0, support[2]), (mid_single, support[2])])
+        self._yaw_knots = deque([(t0, self._base_yaw(t0)), (mid_single, support[2])])
         self._queue.append(_Phase(shift, Support.DOUBLE))
         com, vel = shift.end_state()
         self._plan_single_support(t0 + shift.duration, com, vel, support_side, (0.0, 0.0))
@@ -367,10 +371,10 @@ class WalkGenerator:
         com = (end_com[0] + vel[0] * timing.double_support,
                end_com[1] + vel[1] * timing.double_support)
         index = self._landed + len(self._planned)
-        mid_support = timing.double_support + 0.5 * timing.single_support
         if self._plan:
             self._fix_planned(com, vel, support, index, touchdown)
             return
+        mid_support = timing.double_support + 0.5 * timing.single_support
         if self._command.walk:
             yaw = support[2] + self._command.turn
             desired = self._desired_states()[side]
@@ -387,7 +391,8 @@ class WalkGenerator:
         capture = keep_clear(support, (xy[0], xy[1], yaw), side, params)
         width = params.step_width * sign
         final = (capture[0] - math.sin(yaw) * width, capture[1] + math.cos(yaw) * width, yaw)
-        offset = capture_zmp_offset(com, vel, capture, _midpoint(capture, final), timing, params)
+        mid = _midpoint(capture, final)
+        offset, _ = capture_zmp_offset(com, vel, capture, mid, timing, params)
         self._planned.append(_Step(index, side, capture, touchdown, zmp_offset=offset))
         self._yaw_knots.append((touchdown + mid_support, yaw))
         self._planned.append(
@@ -403,25 +408,39 @@ class WalkGenerator:
         params, timing = self.params, self.timing
         step = self._plan.popleft()
         mid_support = timing.double_support + 0.5 * timing.single_support
-        self._yaw_knots.append((touchdown + mid_support, step.pose[2]))
-        if not self._plan:  # a last foothold alone closes: the rest follows its touch-down
-            self._planned.append(_Step(index, step.side, step.pose, touchdown, closing=True))
+        if not self._plan:  # a last foothold alone closes beside the support foot
+            self._close(_Step(index, step.side, step.pose, touchdown, closing=True,
+                              from_plan=True), support)
             return
+        self._yaw_knots.append((touchdown + mid_support, step.pose[2]))
         if len(self._plan) == 1:
             last = self._plan.popleft()
             mid = _midpoint(step.pose, last.pose)
-            offset = capture_zmp_offset(com, vel, step.pose, mid, timing, params)
-            self._planned.append(_Step(index, step.side, step.pose, touchdown, zmp_offset=offset))
-            self._planned.append(_Step(index + 1, last.side, last.pose,
-                                       touchdown + params.step_period, closing=True))
+            offset, shortfall = capture_zmp_offset(com, vel, step.pose, mid, timing, params)
+            self._count_shortfall(shortfall)
+            self._planned.append(_Step(index, step.side, step.pose, touchdown, zmp_offset=offset,
+                                       from_plan=True))
+            self._close(_Step(index + 1, last.side, last.pose, touchdown + params.step_period,
+                              closing=True, from_plan=True), step.pose)
             return
         desired = plan_end_state(support, step.pose, self._plan[0].pose, timing)
         xy = foothold(com, vel, step.pose[2], desired, timing, params.weight_position,
                       params.weight_velocity)
         offset, shortfall = zmp_offset(xy, step.pose, params)
+        self._count_shortfall(shortfall)
+        self._planned.append(_Step(index, step.side, step.pose, touchdown, zmp_offset=offset,
+                                   from_plan=True))
+
+    def _close(self, step: _Step, other: Pose2) -> None:
+        """Fix a plan's closing step; the body turns to the mean heading of the two feet."""
+        self._planned.append(step)
+        mean = other[2] + 0.5 * wrap_angle(step.pose[2] - other[2])
+        mid_support = self.timing.double_support + 0.5 * self.timing.single_support
+        self._yaw_knots.append((step.touchdown + mid_support, mean))
+
+    def _count_shortfall(self, shortfall: float) -> None:
         if shortfall > SHORTFALL:
             self.plan_shortfalls += 1
-        self._planned.append(_Step(index, step.side, step.pose, touchdown, zmp_offset=offset))
 
     def _next_phase(self) -> None:
         """Leave the current phase; on a touch-down, land the foot and plan what follows."""
@@ -452,7 +471,9 @@ class WalkGenerator:
         com, vel = ending.motion.end_state()
         if step.closing:
             mid = _midpoint(step.pose, self._feet[step.side.other])
-            motion = rest_motion(t0, com, vel, mid, step.pose[2], self.timing, self.params)
+            motion, excess = rest_motion(t0, com, vel, mid, step.pose[2], self.timing, self.params)
+            if step.from_plan:
+                self._count_shortfall(excess)
             self._queue.append(_Phase(motion, Support.DOUBLE))
             self._next_footstep = None
             return

@@ -82,7 +82,6 @@ def fill_walk_target(
     return msg
 
 
-
 def yaw_of(q: Quaternion) -> float:
     """The heading of a unit quaternion; ``ValueError`` if it is not finite or not unit."""
     values = (q.x, q.y, q.z, q.w)
@@ -96,8 +95,10 @@ def yaw_of(q: Quaternion) -> float:
 def plan_from_msg(msg: FootstepPlan, frame_id: str, step_period: float) -> list[PlannedStep]:
     """The footholds of a plan in the walk frame ``frame_id``; ``PlanError`` at the first one
     that is not a foothold there (the reach is ``footstep_plan.check_plan``'s)."""
+    if not msg.footsteps:  # a stop, in whatever frame
+        return []
     if msg.header.frame_id != frame_id:
-        raise PlanError(0, f"frame '{msg.header.frame_id}' is not the walk frame '{frame_id}'")
+        raise PlanError(None, f"frame '{msg.header.frame_id}' is not the walk frame '{frame_id}'")
     steps = []
     for i, f in enumerate(msg.footsteps):
         if f.side not in (Side.LEFT, Side.RIGHT):

@@ -3,12 +3,13 @@ plans and WalkTo goals, stated once.
 
 - A footstep plan or a goal takes the walk from the next foothold not yet fixed, whatever
   drove it before; a new plan or goal replaces the one in progress (the old goal is aborted).
-- While a plan or a goal owns the walk, a velocity command (step_command or cmd_vel) takes it
-  back only when it says something new that concerns walking: a command different from the
-  last one received that asks to walk, or that stops a walk the previous one asked for. A
-  gamepad or a controller repeating the same command at its rate, or idle (walk = false, a
-  zero twist), does not interrupt the plan; moving a stick or pressing walk or stop does, and
-  the command then acts as it always does (a goal in progress is aborted).
+- Once a plan or a goal has taken the walk, a velocity source (step_command, cmd_vel: each on
+  its own) takes it back only with something new about walking: a command different from that
+  source's last one that asks to walk, or that stops a walk its last one asked for. A gamepad
+  or a controller repeating the same command at its rate, or idle (walk = false, a zero
+  twist), interrupts neither the plan nor, once the plan is done, the rest it ends in; moving
+  a stick or pressing walk or stop does, and the command then acts as it always does (a goal
+  in progress is aborted).
 - ``command_timeout`` stops a walk driven by velocity commands whose source fell silent. A plan
   or a goal needs no stream: it ends by itself, at rest on its last footholds, or on cancel.
 """
@@ -16,18 +17,30 @@ plans and WalkTo goals, stated once.
 from __future__ import annotations
 
 from lipm_common.step_command import StepCommand
+from lipm_walk_gen.step_geometry import is_finite
 
 
 class CommandFilter:
-    """Decides which velocity commands reach the generator (see the module docstring)."""
+    """One velocity-command source: which of its commands reach the generator (see the module
+    docstring)."""
 
     def __init__(self) -> None:
         self._last: StepCommand | None = None
+        self._held = False
 
-    def admits(self, command: StepCommand, plan_in_progress: bool) -> bool:
-        """Whether ``command`` drives the walk now; every command is remembered."""
+    def hold(self) -> None:
+        """A plan or a goal took the walk."""
+        self._held = True
+
+    def admits(self, command: StepCommand) -> bool:
+        """Whether ``command`` drives the walk now; a finite one is remembered (a non-finite one
+        passes, for the generator to refuse and count)."""
+        if not is_finite(command):
+            return True
         previous, self._last = self._last, command
-        if not plan_in_progress:
+        if not self._held:
             return True
         was_walking = previous is not None and previous.walk
-        return command != previous and (command.walk or was_walking)
+        if command != previous and (command.walk or was_walking):
+            self._held = False
+        return not self._held

@@ -198,8 +198,9 @@ def rest_motion(
     yaw: float,
     timing: StepTiming,
     params: WalkParams,
-) -> PlanarMotion:
-    """The final weight shift: from (com, velocity) to rest at ``midpoint`` (feet at ``yaw``).
+) -> tuple[PlanarMotion, float]:
+    """The final weight shift: from (com, velocity) to rest at ``midpoint`` (feet at ``yaw``),
+    and how far [m] its ZMP leaves the bounds (<= 0: inside).
 
     The first duration whose ZMP stays inside the bounds at every grid point is kept, else the
     one that exceeds them least.
@@ -221,22 +222,24 @@ def rest_motion(
         if excess <= 0.0:
             break
     assert best is not None
-    _, duration, ax, ay = best
+    excess, duration, ax, ay = best
     wx, wy = _to_world(
         _rest_zmp(*ax, duration, timing.t_c), _rest_zmp(*ay, duration, timing.t_c), midpoint, yaw
     )
-    return PlanarMotion.from_state(t0, duration, wx, wy, com, velocity, timing.t_c)
+    return PlanarMotion.from_state(t0, duration, wx, wy, com, velocity, timing.t_c), excess
 
 
-def clip_to_sole(dx: float, dy: float, yaw: float, params: WalkParams) -> tuple[float, float]:
+def clip_to_sole(
+    dx: float, dy: float, yaw: float, params: WalkParams
+) -> tuple[tuple[float, float], float]:
     """The offset (dx, dy) from an ankle (world frame, sole heading ``yaw``) kept inside the
-    sole less the margin."""
+    sole less the margin, and how far [m] it had to be moved."""
     c, s = math.cos(yaw), math.sin(yaw)
     m = zmp_margin(params)
     hx, hy = 0.5 * params.foot_length - m, 0.5 * params.foot_width - m
-    lx = min(max(c * dx + s * dy, -hx), hx)
-    ly = min(max(-s * dx + c * dy, -hy), hy)
-    return c * lx - s * ly, s * lx + c * ly
+    ux, uy = c * dx + s * dy, -s * dx + c * dy
+    lx, ly = min(max(ux, -hx), hx), min(max(uy, -hy), hy)
+    return (c * lx - s * ly, s * lx + c * ly), math.hypot(ux - lx, uy - ly)
 
 
 def capture_zmp_offset(
@@ -246,8 +249,9 @@ def capture_zmp_offset(
     midpoint: tuple[float, float],
     timing: StepTiming,
     params: WalkParams,
-) -> tuple[float, float]:
-    """ZMP offset (world frame) inside the capture foot that still sends xi to ``midpoint``.
+) -> tuple[tuple[float, float], float]:
+    """ZMP offset (world frame) inside the capture foot that still sends xi to ``midpoint``,
+    and how far [m] the sole fell short of it.
 
     When the capture foothold is not at ``capture_foothold`` (moved for separation, or given by
     a plan), the ankle no longer does it: with the ZMP held at F + d, xi_end = F + d +

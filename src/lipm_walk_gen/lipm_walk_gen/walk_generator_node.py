@@ -83,9 +83,10 @@ class WalkGeneratorNode(Node):
         self.create_subscription(StepCommand, "step_command", self._on_step_command, qos)
         self.create_subscription(Twist, "cmd_vel", self._on_cmd_vel, qos)
         self.create_subscription(FootstepPlan, "footstep_plan", self._on_plan, qos)
-        self._commands = CommandFilter()
+        self._commands = {source: CommandFilter() for source in ("step_command", "cmd_vel")}
         self._walk_to = WalkToServer(
-            self, lambda: self._gen, p.frame_id, lambda: self._stance_sub is None)
+            self, lambda: self._gen, p.frame_id, lambda: self._stance_sub is None,
+            self._taken_over)
         self._rejected_plans = 0
         self._shortfalls_seen = 0
         self._last_refusal = ""
@@ -134,9 +135,11 @@ class WalkGeneratorNode(Node):
         return max(self._k, 0) / self._binding.params.rate
 
     # --- commands --------------------------------------------------------------------------
-    def _command(self, walk: bool, stride_x: float, stride_y: float, turn: float) -> None:
+    def _command(
+        self, source: str, walk: bool, stride_x: float, stride_y: float, turn: float
+    ) -> None:
         command = CoreCommand(walk, stride_x, stride_y, turn)
-        if not self._commands.admits(command, self._gen.following_plan or self._walk_to.active):
+        if not self._commands[source].admits(command):
             return
         accepted = self._gen.set_command(command)
         if not accepted:
@@ -150,21 +153,21 @@ class WalkGeneratorNode(Node):
         self._timed_out = False
 
     def _on_step_command(self, msg: StepCommand) -> None:
-        self._command(msg.walk, msg.stride_x, msg.stride_y, msg.turn)
+        self._command("step_command", msg.walk, msg.stride_x, msg.stride_y, msg.turn)
 
     def _on_cmd_vel(self, msg: Twist) -> None:
         # Velocities become per-step displacements over one step period (T_s + T_dbl).
         period = self._binding.params.step_period
         moving = any(v != 0.0 for v in (msg.linear.x, msg.linear.y, msg.angular.z))
         self._command(
-            moving, msg.linear.x * period, msg.linear.y * period, msg.angular.z * period
+            "cmd_vel", moving, msg.linear.x * period, msg.linear.y * period, msg.angular.z * period
         )
 
     def _on_plan(self, msg: FootstepPlan) -> None:
         p = self._binding.params
         try:
             if self._stance_sub is not None:
-                raise PlanError(0, "the pattern has not started: waiting for a stance")
+                raise PlanError(None, "the pattern has not started: waiting for a stance")
             self._gen.set_plan(plan_from_msg(msg, p.frame_id, p.step_period))
         except PlanError as err:
             self._rejected_plans += 1
@@ -172,17 +175,25 @@ class WalkGeneratorNode(Node):
             self.get_logger().error(f"refused a footstep_plan, the walk goes on: {err}")
             self._pub_diag.publish(diagnostic_array(
                 self, "footstep plan", ERROR, f"refused: {err}",
-                {"rejected_plans": self._rejected_plans, "bad_foothold": err.index}))
+                {"rejected_plans": self._rejected_plans,
+                 "bad_foothold": "none" if err.index is None else err.index}))
             return
         self._walk_to.preempt("replaced by a footstep plan")
+        self._taken_over()
         count = len(msg.footsteps)
         self.get_logger().info(
             f"footstep plan of {count} footholds" if count else "empty footstep plan: stopping")
 
+    def _taken_over(self) -> None:
+        """A plan or a goal took the walk: the velocity sources are held back
+        (``lipm_walk_gen.sources``), and no longer timed."""
+        for source in self._commands.values():
+            source.hold()
+        self._last_command = None
+
     def _check_command_timeout(self, now: Time) -> None:
         # a plan or a goal needs no command stream (lipm_walk_gen.sources)
-        if self._timed_out or self._last_command is None or self._gen.following_plan \
-                or self._walk_to.active:
+        if self._timed_out or self._last_command is None:
             return
         timeout = self._binding.params.command_timeout
         if (now - self._last_command).nanoseconds * 1e-9 > timeout:
@@ -302,7 +313,6 @@ class WalkGeneratorNode(Node):
         late = summary["deadline_misses_last_s"] > 0
         if self._gen.plan_shortfalls > self._shortfalls_seen:
             self._shortfalls_seen = self._gen.plan_shortfalls
-            late = True
             self.get_logger().warn(
                 "the footstep plan asks more than the CoM can follow: the ZMP stands at the "
                 f"sole's edge ({self._shortfalls_seen} footholds so far)")

@@ -4,14 +4,16 @@ The walking frame W is the pose midway between the ankles with the feet's headin
 at W + R(yaw)(0, +-step_width / 2). A segment moves W from its start to its end in n steps of
 equal turn dyaw = (end yaw - start yaw) / n and a constant stride (e_x, e_y) along each step's
 mid-heading (the frame path of ``step_geometry``'s commanded gait): the lateral stride is taken
-only by the foot moving outward, 2 e_y at a time, so the feet never come closer than the step
-width. The end of the path is linear in (e_x, e_y), which are solved for exactly.
+only by the foot moving outward, 2 e_y at a time, so a sideways walk never brings the feet
+closer than the step width. The end of the path is linear in (e_x, e_y), which are solved
+for exactly.
 
 Two ways to the goal are planned and the one with fewer steps is kept: a single segment that
 turns, walks and sidesteps at once (near goals, sideways goals), or turn toward the goal, walk
 straight, turn to the goal's heading (far goals, goals behind). Each segment takes the fewest
-steps that ``footstep_plan.check_plan`` accepts. The closing step brings the other foot
-alongside: the walk comes to rest with W on the goal.
+steps, from the number each limit needs on its own, that ``footstep_plan.check_plan``
+accepts. The closing step brings the other foot alongside: the walk comes to rest with W on
+the goal.
 """
 
 from __future__ import annotations
@@ -92,13 +94,15 @@ def _fewest(
     first_side: Side | None, params: WalkParams,
 ) -> list[PlannedStep]:
     """The segment start -> end with the fewest steps the walk can take after ``prior``."""
-    distance = math.hypot(end[0] - start[0], end[1] - start[1])
+    c, s = math.cos(start[2]), math.sin(start[2])
+    dx, dy = end[0] - start[0], end[1] - start[1]
+    along, across = abs(c * dx + s * dy), abs(-s * dx + c * dy)
     turn = abs(wrap_angle(end[2] - start[2]))
-    if distance <= STRAIGHT and turn <= STRAIGHT:
+    if math.hypot(along, across) <= STRAIGHT and turn <= STRAIGHT:
         return []
-    reach = max(params.max_stride_x, params.max_stride_y)
-    least = max(1, math.ceil(distance / max(reach, 1e-9) - 1e-9),
-                math.ceil(turn / max(params.max_turn, 1e-9) - 1e-9))
+    # from the steps each limit needs on its own (sideways: max_stride_y a step on average)
+    least = max(1, *(math.ceil(need / max(limit, 1e-9) - 1e-9) for need, limit in (
+        (along, params.max_stride_x), (across, params.max_stride_y), (turn, params.max_turn))))
     reason = "no stride can move it"
     for n in range(least, MAX_SEGMENT_STEPS + 1):
         steps = _segment(start, end, n, first, params.step_width)

@@ -55,13 +55,15 @@ class WalkToServer:
 
     def __init__(
         self, node: Node, generator: Callable[[], WalkGenerator], frame_id: str,
-        started: Callable[[], bool],
+        started: Callable[[], bool], taken_over: Callable[[], None],
     ) -> None:
         """``generator``: the node's generator now; ``started``: whether its pattern clock
-        runs (goals before are refused)."""
+        runs (goals before are refused); ``taken_over``: called when a goal takes the walk."""
         self._node = node
         self._gen = generator
         self._started = started
+        self._taken_over = taken_over
+        self._runs: dict[bytes, _Run] = {}  # accepted, not yet executed
         self._frame_id = frame_id
         self._run: _Run | None = None
         self._accepted: tuple[WalkTo.Goal, Pose2, list[PlannedStep] | None] | None = None
@@ -113,8 +115,10 @@ class WalkToServer:
         request, goal, steps = self._accepted
         gen = self._gen()
         self.preempt("preempted by a new goal")
+        self._taken_over()
         self._run = _Run(handle, goal, request.position_tolerance or DEFAULT_POSITION_TOLERANCE,
                          request.yaw_tolerance or DEFAULT_YAW_TOLERANCE, gen.footsteps_landed)
+        self._runs[bytes(handle.goal_id.uuid)] = self._run
         x, y, yaw = goal
         where = f"walk_to ({x:.3f}, {y:.3f}, {yaw:.3f} rad) in '{self._frame_id}'"
         if steps is None:
@@ -131,12 +135,12 @@ class WalkToServer:
         if run is None or run.handle is not handle:
             return CancelResponse.REJECT
         run.canceling = True
+        run.pending = False  # no plan to wait for: the stop is the cancel
         self._gen().set_plan([])
         return CancelResponse.ACCEPT
 
     async def _execute(self, handle: ServerGoalHandle) -> WalkTo.Result:
-        run = self._run
-        assert run is not None and run.handle is handle
+        run = self._runs.pop(bytes(handle.goal_id.uuid))  # the current one, or already ended
         outcome, message = await run.done
         result = self._result(run, message)
         if outcome == "succeed":
@@ -168,7 +172,7 @@ class WalkToServer:
         if run is None:
             return
         gen = self._gen()
-        if run.pending and not run.canceling:
+        if run.pending:
             feet, first_side = gen.stance_after_fixed()
             if first_side is not None:
                 return  # the stop's footholds are not fixed yet
