@@ -176,7 +176,7 @@ frames:
   - time: 1.0
     plan:
       - {side: right, x: 0.1, y: -0.085, yaw: -0.1}
-      - {side: left, x: 0.1, y: 0.085}
+      - {side: left, x: 0.1, y: 0.085, duration: 0.9}
   - time: 2.0
     sticks: {stride_x: 0.5}
     goal: {x: 1.0, y: -0.5, yaw: 1.5, frame: base_link, yaw_tolerance: 0.1}
@@ -188,8 +188,8 @@ frames:
 def test_plan_goal_and_cancel_events_at_their_frames() -> None:
     scenario = parse_scenario(EVENTS, "events.yaml")
     assert [(f.time, f.line, f.event) for f in scenario.events] == [
-        (1.0, 4, Plan((Foothold(Side.RIGHT, 0.1, -0.085, -0.1), Foothold(Side.LEFT, 0.1, 0.085,
-                                                                              0.0)))),
+        (1.0, 4, Plan((Foothold(Side.RIGHT, 0.1, -0.085, -0.1),
+                       Foothold(Side.LEFT, 0.1, 0.085, 0.0, 0.9)))),
         (2.0, 8, Goal(1.0, -0.5, 1.5, "base_link", position_tolerance=0.0, yaw_tolerance=0.1)),
         (3.0, 11, Cancel()),
     ]
@@ -210,7 +210,7 @@ PARAMS = WalkParams.defaults()
 
 
 def _planned(plan: Plan) -> list[PlannedStep]:
-    return [PlannedStep(f.side, (f.x, f.y, f.yaw)) for f in plan.footholds]
+    return [PlannedStep(f.side, (f.x, f.y, f.yaw), f.duration or None) for f in plan.footholds]
 
 
 def _walk_until_at_rest(gen: WalkGenerator, t: float) -> float:

@@ -90,7 +90,7 @@ def _refused(steps: list[PlannedStep], first_side: Side | None = None) -> PlanEr
 
 def _moved(index: int, dx: float = 0.0, dy: float = 0.0, dyaw: float = 0.0) -> list[PlannedStep]:
     steps = list(PLAN)
-    side, (x, y, yaw) = steps[index]
+    side, (x, y, yaw) = steps[index].side, steps[index].pose
     steps[index] = PlannedStep(side, (x + dx, y + dy, yaw + dyaw))
     return steps
 
@@ -275,6 +275,35 @@ def test_goals_across_pi_turn_the_body_the_short_way(start, x, y, yaw, turns) ->
              for s in plan_to(goal, gen.feet, None, TALOS)]
     samples = scenarios.run_plan(gen, steps)
     body = np.unwrap([heading(s.base_orientation) for s in samples])
-    assert abs(body[-1] - body[0] - yaw) < 1e-6
+    turned = body[-1] - body[0]
+    assert abs(wrap_angle(turned - yaw)) < 1e-6 and abs(turned) < math.pi + 1e-6  # the short way
     assert np.abs(np.diff(body)).max() < 0.01  # [rad] per 5 ms sample
     assert violations(WalkRecording.from_samples(samples), TALOS) == []
+
+
+def test_each_planned_step_takes_its_own_period() -> None:
+    periods = [0.8, 0.6, 1.0, 0.7, 1.2, 0.6, 0.9, 0.8, 0.6, 1.0, 0.7, 0.8]
+    steps = [step._replace(period=period) for step, period in zip(PLAN, periods, strict=True)]
+    gen = WalkGenerator(TALOS)
+    samples = scenarios.run_plan(gen, steps)
+    placed = gen.footsteps()[0]
+    assert _landing_errors(placed, steps) < (1e-9, 1e-9)
+    touchdowns = np.array([f.touchdown for f in placed])
+    assert np.allclose(np.diff(touchdowns), periods[1:], atol=1e-9)
+    assert violations(WalkRecording.from_samples(samples), TALOS) == []
+    # the swing of each step takes its period less the double support
+    rec = WalkRecording.from_samples(samples)
+    single = rec.support != 0
+    starts = np.flatnonzero(single[1:] & ~single[:-1]) + 1
+    ends = np.flatnonzero(~single[1:] & single[:-1]) + 1
+    swings = (ends - starts[: len(ends)]) / TALOS.rate
+    assert np.allclose(swings, np.array(periods[: len(swings)]) - TALOS.double_support_time,
+                       atol=1.5 / TALOS.rate)
+
+
+@pytest.mark.parametrize("period", [0.3, 2.5, math.nan])
+def test_a_step_period_the_walk_cannot_take_refuses_the_plan(period: float) -> None:
+    steps = list(PLAN)
+    steps[4] = steps[4]._replace(period=period)
+    err = _refused(steps)
+    assert err.index == 4, str(err)

@@ -15,7 +15,7 @@ A scenario file::
       - time: 3.0                        # a frame may also carry one event, sent at its time:
         plan:                            # a footstep plan in odom, next foothold first; sides
           - {side: left, x: 0.2, y: 0.085, yaw: 0.0}    # alternate, yaw [rad] defaults to 0
-          - {side: right, x: 0.2, y: -0.085}
+          - {side: right, x: 0.2, y: -0.085, duration: 1.0}  # [s] step period, 0 = the walk's
       - time: 9.0
         goal: {x: 1.0, y: 0.0, yaw: 0.0, frame: base_link}   # a WalkTo goal (frame odom or
                                          # base_link; position_tolerance [m], yaw_tolerance
@@ -63,7 +63,7 @@ _TIME_EPS = 1e-9
 _TOP_KEYS = {"description", "duration", "frames"}
 _EVENT_KEYS = ("plan", "goal", "cancel")
 _FRAME_KEYS = {"time", "sticks", "axes", "buttons", "note", *_EVENT_KEYS}
-_FOOTHOLD_KEYS = {"side", "x", "y", "yaw"}
+_FOOTHOLD_KEYS = {"side", "x", "y", "yaw", "duration"}
 _GOAL_KEYS = {"x", "y", "yaw", "frame", "position_tolerance", "yaw_tolerance"}
 SIDE_NAMES = {side.label: side for side in Side}
 GOAL_FRAMES = ("odom", "base_link")
@@ -78,12 +78,14 @@ class ScenarioError(ValueError):
 
 @dataclass(frozen=True)
 class Foothold:
-    """One foothold of a plan event, in odom: the foot that lands, ankle x, y [m], yaw [rad]."""
+    """One foothold of a plan event, in odom: the foot that lands, ankle x, y [m], yaw [rad], the
+    step period ending with its touch-down [s] (0: the walk's; the walk generator checks it)."""
 
     side: Side
     x: float
     y: float
     yaw: float
+    duration: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -294,7 +296,9 @@ class _Parser:
             side = SIDE_NAMES[label]
             if footholds and side is footholds[-1].side:
                 self.fail(item, f"the {label} foot twice in a row: sides alternate")
-            footholds.append(Foothold(side, *self.pose(keys)))
+            duration = (self.number(keys["duration"], "duration [s]") if "duration" in keys
+                        else 0.0)
+            footholds.append(Foothold(side, *self.pose(keys), duration))
         return Plan(tuple(footholds))
 
     def goal(self, node: yaml.Node) -> Goal:

@@ -230,7 +230,8 @@ class VirtualGamepadNode(Node):
             assert self._plan_pub is not None
             self._plan_pub.publish(FootstepPlan(
                 header=Header(stamp=now.to_msg(), frame_id=PLAN_FRAME),
-                footsteps=[PlannedFootstep(side=int(f.side), pose=ground_pose(f.x, f.y, f.yaw))
+                footsteps=[PlannedFootstep(side=int(f.side), pose=ground_pose(f.x, f.y, f.yaw),
+                                           duration=f.duration)
                            for f in event.footholds],
             ))
             self.get_logger().info(

@@ -132,16 +132,18 @@ def periodic_end_states(
     step_a: tuple[float, float, float],
     step_b: tuple[float, float, float],
     timing: StepTiming,
+    timing_b: StepTiming | None = None,
 ) -> tuple[State, State]:
     """Two-step fixed point of a gait alternating steps a and b (sideways and turning gaits).
 
     Returns (s_a, s_b): the end-of-single-support states on the foothold that step a places
     and on the one step b places. s_b = M_b s_a + c_b and s_a = M_a s_b + c_a, hence
     (I - M_a M_b) s_a = M_a c_b + c_a. The two-step map is hyperbolic, so I - M_a M_b is
-    invertible. Solved once per command.
+    invertible. Solved once per command. ``timing``: of the single support on a's foothold,
+    ``timing_b`` of the one on b's (default: the same; planned steps may differ).
     """
     m_a, c_a = step_map(step_a, timing)
-    m_b, c_b = step_map(step_b, timing)
+    m_b, c_b = step_map(step_b, timing_b or timing)
     s_a = np.linalg.solve(np.eye(4) - m_a @ m_b, m_a @ c_b + c_a)
     s_b = m_b @ s_a + c_b
     return _state(s_a), _state(s_b)

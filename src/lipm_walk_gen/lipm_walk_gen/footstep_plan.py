@@ -26,20 +26,34 @@ from typing import NamedTuple
 from lipm_common.sides import Side
 from lipm_walk_gen.foot_placement import State, StepTiming, periodic_end_states
 from lipm_walk_gen.footprint import lateral_clearance
-from lipm_walk_gen.params import WalkParams
+from lipm_walk_gen.params import MIN_STEP_PERIOD, SPECS, WalkParams
 from lipm_walk_gen.rotation import wrap_angle
 from lipm_walk_gen.start_stop import clip_to_sole
 from lipm_walk_gen.swing import Pose2
 
 TOLERANCE = 1e-9
 """Slack [m, rad] on the reach limits, for footholds computed at the limit."""
+SINGLE_SUPPORT_RANGE: tuple[float, float] = next(
+    (float(spec.low or 0.0), float(spec.high or math.inf)) for spec in SPECS
+    if spec.name == "single_support_time")
+"""[s] The single support a planned step period may leave: that of single_support_time."""
 
 
 class PlannedStep(NamedTuple):
-    """One foothold of a plan: the foot that lands and where (x, y, yaw on the ground)."""
+    """One foothold of a plan: the foot that lands, where (x, y, yaw on the ground), and the
+    step period ending with its touch-down (None: the walk's single_support_time +
+    double_support_time). The double support keeps its time, the swing takes the rest."""
 
     side: Side
     pose: Pose2
+    period: float | None = None
+
+
+def single_support_of(step: PlannedStep, params: WalkParams) -> float:
+    """T_s of the single support in which ``step``'s foot swings."""
+    if step.period is None:
+        return params.single_support_time
+    return step.period - params.double_support_time
 
 
 class PlanError(ValueError):
@@ -97,9 +111,17 @@ def check_plan(
     ``first_side``: the foot that must land first (the walk in progress alternates), None when
     either may (a walk that starts from rest).
     """
+    low, high = SINGLE_SUPPORT_RANGE
     for i, step in enumerate(steps):
-        if not all(math.isfinite(v) for v in step.pose):
+        if not all(math.isfinite(v) for v in (*step.pose, step.period or 0.0)):
             raise PlanError(i, "not finite")
+        if step.period is not None and not (
+            low <= single_support_of(step, params) <= high
+            and step.period >= MIN_STEP_PERIOD - TOLERANCE
+        ):
+            raise PlanError(i, f"a step period of {step.period:g} s: it must be at least "
+                               f"{MIN_STEP_PERIOD:g} s and leave a single support in "
+                               f"[{low:g}, {high:g}] s after the double support")
         expected = first_side if i == 0 else steps[i - 1].side.other
         if expected is not None and step.side is not expected:
             raise PlanError(i, f"the {expected.label} foot lands next, not the {step.side.label}")
@@ -114,16 +136,20 @@ def unwrapped(steps: Sequence[PlannedStep], feet: dict[Side, Pose2]) -> list[Pla
     out, previous = [], feet[steps[0].side.other][2] if steps else 0.0
     for step in steps:
         previous += wrap_angle(step.pose[2] - previous)
-        out.append(PlannedStep(step.side, (step.pose[0], step.pose[1], previous)))
+        out.append(step._replace(pose=(step.pose[0], step.pose[1], previous)))
     return out
 
 
 def plan_end_state(
-    support: Pose2, landing: Pose2, after: Pose2, timing: StepTiming
+    support: Pose2, landing: Pose2, after: Pose2, timing: StepTiming,
+    timing_after: StepTiming | None = None,
 ) -> State:
     """Eq. 17's desired end state on ``landing``: that of the periodic gait alternating the step
-    support -> landing and the step landing -> after."""
-    return periodic_end_states(relative(support, landing), relative(landing, after), timing)[0]
+    support -> landing and the step landing -> after. ``timing``: of the single support on
+    ``landing`` (the swing to ``after``), ``timing_after`` of the one on ``after`` (in that gait,
+    the swing to ``landing``; default: the same)."""
+    return periodic_end_states(
+        relative(support, landing), relative(landing, after), timing, timing_after)[0]
 
 
 def zmp_offset(

@@ -32,6 +32,7 @@ from __future__ import annotations
 import math
 from collections import deque
 from dataclasses import dataclass
+from functools import partial
 
 import numpy as np
 
@@ -42,6 +43,7 @@ from lipm_walk_gen.footstep_plan import (
     PlannedStep,
     check_plan,
     plan_end_state,
+    single_support_of,
     unwrapped,
     zmp_offset,
 )
@@ -86,6 +88,8 @@ class _Step:
     """ZMP offset from the ankle during the single support on this foot (capture step, plans)."""
     from_plan: bool = False
     """Given by a plan (``set_plan``), not chosen by the generator."""
+    single_support: float | None = None
+    """T_s of the swing that lands it, when not the walk's (a plan's step period)."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -125,6 +129,7 @@ class WalkGenerator:
         self._following = False  # a plan owns the walk until it comes to rest
         self.plan_version = 0
         """Counts the plans taken (a new plan changes ``footsteps()``)."""
+        self._timings: dict[float, StepTiming] = {}
         self.plan_shortfalls = 0
         """Planned footholds whose sole could not hold the ZMP where eq. 17 wanted it (by more
         than ``SHORTFALL``): the plan asks more than the CoM can follow."""
@@ -253,10 +258,10 @@ class WalkGenerator:
         """(placed footholds oldest first, at most ``HISTORY``; planned ones, next first)."""
         planned = [self._footstep(s) for s in self._planned]
         index = self._landed + len(self._planned)
-        touchdown = self._planned[-1].touchdown if self._planned else self._t
-        for k, step in enumerate(self._plan, start=1):  # landing times as the plan goes on
-            at = touchdown + k * self.params.step_period
-            planned.append(Footstep(index + k - 1, step.side, self._foot_pose(step.pose), at))
+        at = self._planned[-1].touchdown if self._planned else self._t
+        for k, step in enumerate(self._plan):  # landing times as the plan goes on
+            at += self.params.double_support_time + single_support_of(step, self.params)
+            planned.append(Footstep(index + k, step.side, self._foot_pose(step.pose), at))
         return [self._footstep(s) for s in self._placed], planned
 
     def sample(self, t: float) -> PatternSample:
@@ -316,11 +321,12 @@ class WalkGenerator:
     def _start(self, t0: float) -> None:
         """Plan the weight shift and the first single support from rest (walk = true, or a
         plan)."""
+        timing = self._next_swing_timing()
         if self._plan:
             first = self._plan[0]
             support_side = first.side.other
             support = self._feet[support_side]
-            desired = plan_end_state(self._feet[first.side], support, first.pose, self.timing)
+            desired = plan_end_state(self._feet[first.side], support, first.pose, timing)
         else:
             support_side = first_swing_side(self._command).other
             support = self._feet[support_side]
@@ -328,9 +334,9 @@ class WalkGenerator:
         rest = self._phase.motion
         mid = (rest.x.zmp[0], rest.y.zmp[0])
         shift = start_motion(
-            t0, mid, support[2], support[:2], (desired[2], desired[3]), self.timing, self.params
+            t0, mid, support[2], support[:2], (desired[2], desired[3]), timing, self.params
         )
-        mid_single = t0 + shift.duration + 0.5 * self.timing.single_support
+        mid_single = t0 + shift.duration + 0.5 * timing.single_support
         self._yaw_knots = deque([(t0, self._base_yaw(t0)), (mid_single, support[2])])
         self._queue.append(_Phase(shift, Support.DOUBLE))
         com, vel = shift.end_state()
@@ -346,7 +352,7 @@ class WalkGenerator:
         zmp_offset: tuple[float, float],
     ) -> None:
         """Queue the single support on ``support_side``; fix its target foothold if needed."""
-        timing, params = self.timing, self.params
+        timing, params = self._next_swing_timing(), self.params
         support = self._feet[support_side]
         swing_side = support_side.other
         zmp = (support[0] + zmp_offset[0], support[1] + zmp_offset[1])
@@ -363,6 +369,24 @@ class WalkGenerator:
         )
         self._queue.append(_Phase(motion, Support.of(support_side), swing))
         self._next_footstep = self._footstep(target)
+
+    def _next_swing_timing(self) -> StepTiming:
+        """The timing whose T_s is the next single support's: that of the swing to the next
+        foothold, fixed or (a plan's) to be fixed."""
+        if self._planned:
+            return self._timing_of(self._planned[0].single_support)
+        if self._plan:
+            return self._timing_of(single_support_of(self._plan[0], self.params))
+        return self.timing
+
+    def _timing_of(self, single_support: float | None) -> StepTiming:
+        """The walk's timing with T_s = ``single_support`` (None: the walk's own)."""
+        if single_support is None or single_support == self.timing.single_support:
+            return self.timing
+        if single_support not in self._timings:
+            self._timings[single_support] = StepTiming(
+                single_support, self.timing.double_support, self.timing.t_c)
+        return self._timings[single_support]
 
     def _fix_next(self, motion: PlanarMotion, support: Pose2, side: Side, touchdown: float) -> None:
         """Fix the foothold that lands at ``touchdown`` or, on a stop, capture + closing."""
@@ -404,32 +428,37 @@ class WalkGenerator:
         touchdown: float,
     ) -> None:
         """Fix the plan's next foothold where it is planned, its ZMP where eq. 17 would put the
-        ankle; with two left, the capture and the closing step (see ``footstep_plan``)."""
-        params, timing = self.params, self.timing
+        ankle; with two left, the capture and the closing step (see ``footstep_plan``).
+
+        The single support that starts on the new foothold is the next step's swing: its T_s
+        (``after``) is the one eq. 17 and the capture use."""
+        params = self.params
         step = self._plan.popleft()
-        mid_support = timing.double_support + 0.5 * timing.single_support
+        fixed = partial(_Step, side=step.side, pose=step.pose, touchdown=touchdown,
+                        from_plan=True, single_support=single_support_of(step, params))
         if not self._plan:  # a last foothold alone closes beside the support foot
-            self._close(_Step(index, step.side, step.pose, touchdown, closing=True,
-                              from_plan=True), support)
+            self._close(fixed(index, closing=True), support)
             return
+        after = self._timing_of(single_support_of(self._plan[0], params))
+        mid_support = after.double_support + 0.5 * after.single_support
         self._yaw_knots.append((touchdown + mid_support, step.pose[2]))
         if len(self._plan) == 1:
             last = self._plan.popleft()
             mid = _midpoint(step.pose, last.pose)
-            offset, shortfall = capture_zmp_offset(com, vel, step.pose, mid, timing, params)
+            offset, shortfall = capture_zmp_offset(com, vel, step.pose, mid, after, params)
             self._count_shortfall(shortfall)
-            self._planned.append(_Step(index, step.side, step.pose, touchdown, zmp_offset=offset,
-                                       from_plan=True))
-            self._close(_Step(index + 1, last.side, last.pose, touchdown + params.step_period,
-                              closing=True, from_plan=True), step.pose)
+            self._planned.append(fixed(index, zmp_offset=offset))
+            landing = touchdown + after.double_support + after.single_support
+            self._close(_Step(index + 1, last.side, last.pose, landing, closing=True,
+                              from_plan=True, single_support=after.single_support), step.pose)
             return
-        desired = plan_end_state(support, step.pose, self._plan[0].pose, timing)
-        xy = foothold(com, vel, step.pose[2], desired, timing, params.weight_position,
+        own = self._timing_of(single_support_of(step, params))
+        desired = plan_end_state(support, step.pose, self._plan[0].pose, after, own)
+        xy = foothold(com, vel, step.pose[2], desired, after, params.weight_position,
                       params.weight_velocity)
         offset, shortfall = zmp_offset(xy, step.pose, params)
         self._count_shortfall(shortfall)
-        self._planned.append(_Step(index, step.side, step.pose, touchdown, zmp_offset=offset,
-                                   from_plan=True))
+        self._planned.append(fixed(index, zmp_offset=offset))
 
     def _close(self, step: _Step, other: Pose2) -> None:
         """Fix a plan's closing step; the body turns to the mean heading of the two feet."""

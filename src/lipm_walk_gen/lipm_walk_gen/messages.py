@@ -92,9 +92,10 @@ def yaw_of(q: Quaternion) -> float:
     return float(heading(np.array(values)))
 
 
-def plan_from_msg(msg: FootstepPlan, frame_id: str, step_period: float) -> list[PlannedStep]:
+def plan_from_msg(msg: FootstepPlan, frame_id: str) -> list[PlannedStep]:
     """The footholds of a plan in the walk frame ``frame_id``; ``PlanError`` at the first one
-    that is not a foothold there (the reach is ``footstep_plan.check_plan``'s)."""
+    that is not a foothold there (the reach and the step periods: ``footstep_plan.check_plan``;
+    a duration of 0 is the walk's own)."""
     if not msg.footsteps:  # a stop, in whatever frame
         return []
     if msg.header.frame_id != frame_id:
@@ -103,9 +104,6 @@ def plan_from_msg(msg: FootstepPlan, frame_id: str, step_period: float) -> list[
     for i, f in enumerate(msg.footsteps):
         if f.side not in (Side.LEFT, Side.RIGHT):
             raise PlanError(i, f"side {f.side} is neither LEFT (1) nor RIGHT (2)")
-        if f.duration != 0.0 and not math.isclose(f.duration, step_period, abs_tol=1e-9):
-            raise PlanError(i, f"duration {f.duration:g} s: only 0 or the walk's step period "
-                               f"{step_period:g} s")
         p = f.pose.position
         try:
             yaw = yaw_of(f.pose.orientation)
@@ -113,5 +111,5 @@ def plan_from_msg(msg: FootstepPlan, frame_id: str, step_period: float) -> list[
             raise PlanError(i, str(err)) from None
         if not (math.isfinite(p.x) and math.isfinite(p.y)):
             raise PlanError(i, "position not finite")
-        steps.append(PlannedStep(Side(f.side), (p.x, p.y, yaw)))
+        steps.append(PlannedStep(Side(f.side), (p.x, p.y, yaw), f.duration or None))
     return steps

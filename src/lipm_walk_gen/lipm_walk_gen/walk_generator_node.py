@@ -168,7 +168,7 @@ class WalkGeneratorNode(Node):
         try:
             if self._stance_sub is not None:
                 raise PlanError(None, "the pattern has not started: waiting for a stance")
-            self._gen.set_plan(plan_from_msg(msg, p.frame_id, p.step_period))
+            self._gen.set_plan(plan_from_msg(msg, p.frame_id))
         except PlanError as err:
             self._rejected_plans += 1
             self._last_refusal = str(err)
