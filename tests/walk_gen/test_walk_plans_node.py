@@ -4,6 +4,7 @@ action, checked on the published pattern at every 200 Hz sample."""
 from __future__ import annotations
 
 import math
+import time
 
 import numpy as np
 import pytest
@@ -119,6 +120,12 @@ def test_a_plan_is_walked_exactly_and_a_bad_one_is_refused_at_its_index(ros, nod
         assert abs(float(heading(np.array([q.x, q.y, q.z, q.w]))) - planned.pose[2]) < 1e-3
 
 
+def _landed_at(targets, ns: int) -> int:
+    """Footholds landed at the first sample stamped at or after ``ns``."""
+    return next(m.step_index for m in targets.messages
+                if m.header.stamp.sec * 1_000_000_000 + m.header.stamp.nanosec >= ns)
+
+
 def _send(ros, client, x: float, y: float, yaw: float, frame: str = "base_link"):
     feedback: list[WalkTo.Feedback] = []
     goal = WalkTo.Goal(pose=PoseStamped(header=Header(frame_id=frame), pose=_pose(x, y, yaw)))
@@ -166,13 +173,13 @@ def test_cancel_stops_within_the_stop_of_today_and_a_command_preempts(ros, nodes
     assert client.wait_for_server(timeout_sec=10.0), proc.output()
     handle, feedback = _send(ros, client, 3.0, 0.0, 0.0)
     assert ros.wait_for(lambda: len(feedback) >= 3, timeout=20.0)
-    landed = targets.messages[-1].step_index
+    sent = time.time_ns()  # the nodes' clock: the stamps of the pattern
     cancel = handle.cancel_goal_async()
     assert ros.wait_for(cancel.done, timeout=10.0)
     response = _result(ros, handle)
     assert response.status == 5, response.result.message  # CANCELED
-    assert response.result.steps_taken - feedback[-1].steps_taken <= 3
-    assert targets.messages[-1].step_index - landed <= 3
+    assert response.result.steps_taken == targets.messages[-1].step_index  # from rest at 0
+    assert targets.messages[-1].step_index - _landed_at(targets, sent) <= 3
     assert targets.messages[-1].support == WalkTarget.SUPPORT_DOUBLE
 
     # a gamepad that starts walking takes the walk; its timeout then stops it
@@ -212,14 +219,14 @@ def test_a_goal_while_walking_stops_first_and_a_cancel_during_that_stop_ends_it(
     assert "stopping the walk first" in proc.output()
 
     pad(3.0, 0.15)  # a new command walks again
-    moving = targets.messages[-1].step_index
+    sent = time.time_ns()
     handle, _ = _send(ros, client, 1.0, 0.0, 0.0)
     cancel = handle.cancel_goal_async()
     assert ros.wait_for(cancel.done, timeout=10.0)
     pad(1.0, 0.15)  # held after the goal: the stop goes on
     response = _result(ros, handle)
     assert response.status == 5, (response.result.message, proc.output())  # CANCELED
-    assert targets.messages[-1].step_index - moving <= 3
+    assert targets.messages[-1].step_index - _landed_at(targets, sent) <= 3
     begin = len(targets)
     ros.spin_for(1.0)
     assert all(m.support == WalkTarget.SUPPORT_DOUBLE for m in targets.messages[begin:])
