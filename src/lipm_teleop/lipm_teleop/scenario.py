@@ -287,12 +287,8 @@ class _Parser:
         footholds: list[Foothold] = []
         for item in node.value:
             keys = self.mapping(item, "a foothold", _FOOTHOLD_KEYS)
-            for name in ("side", "x", "y"):
-                if name not in keys:
-                    self.fail(item, f"foothold without '{name}'")
-            label = self.string(keys["side"])
-            if label not in SIDE_NAMES:
-                self.fail(keys["side"], f"side must be {' or '.join(SIDE_NAMES)} (got {label!r})")
+            self.require(item, keys, ("side", "x", "y"), "foothold")
+            label = self.choice(keys["side"], tuple(SIDE_NAMES), "side")
             side = SIDE_NAMES[label]
             if footholds and side is footholds[-1].side:
                 self.fail(item, f"the {label} foot twice in a row: sides alternate")
@@ -303,18 +299,27 @@ class _Parser:
 
     def goal(self, node: yaml.Node) -> Goal:
         keys = self.mapping(node, "a goal", _GOAL_KEYS)
-        for name in ("x", "y", "frame"):
-            if name not in keys:
-                self.fail(node, f"goal without '{name}'")
-        frame = self.string(keys["frame"])
-        if frame not in GOAL_FRAMES:
-            self.fail(keys["frame"], f"frame must be {' or '.join(GOAL_FRAMES)} (got {frame!r})")
+        self.require(node, keys, ("x", "y", "frame"), "goal")
+        frame = self.choice(keys["frame"], GOAL_FRAMES, "frame")
         tolerances = {
             name: self.number(keys[name], name, 0.0, high)
             for name, high in (("position_tolerance", math.inf), ("yaw_tolerance", math.pi))
             if name in keys
         }
         return Goal(*self.pose(keys), frame, **tolerances)
+
+    def require(
+        self, node: yaml.Node, keys: dict[str, yaml.Node], names: tuple[str, ...], what: str
+    ) -> None:
+        for name in names:
+            if name not in keys:
+                self.fail(node, f"{what} without '{name}'")
+
+    def choice(self, node: yaml.Node, choices: tuple[str, ...], what: str) -> str:
+        value = self.string(node)
+        if value not in choices:
+            self.fail(node, f"{what} must be {' or '.join(choices)} (got {value!r})")
+        return value
 
     def pose(self, keys: dict[str, yaml.Node]) -> tuple[float, float, float]:
         """x, y [m] and yaw [rad] (0 when left out) of a foothold or a goal."""
