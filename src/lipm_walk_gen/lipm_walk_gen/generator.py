@@ -69,6 +69,8 @@ from lipm_walk_gen.swing import Pose2, SwingTrajectory
 
 HISTORY = 64
 """How many placed footholds ``footsteps()`` keeps."""
+TIMINGS_KEPT = 64
+"""How many planned single-support times keep their StepTiming (C, S, maps) at hand."""
 SHORTFALL = 0.02
 """[m] How far beyond the sole eq. 17's foothold may be before a planned step is counted in
 ``plan_shortfalls``."""
@@ -384,6 +386,8 @@ class WalkGenerator:
         if single_support is None or single_support == self.timing.single_support:
             return self.timing
         if single_support not in self._timings:
+            if len(self._timings) >= TIMINGS_KEPT:  # plans of ever new periods: start over
+                self._timings.clear()
             self._timings[single_support] = StepTiming(
                 single_support, self.timing.double_support, self.timing.t_c)
         return self._timings[single_support]
