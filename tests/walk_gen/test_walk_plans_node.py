@@ -167,7 +167,7 @@ def test_walk_to_reaches_goals_ahead_aside_and_behind_turned(ros, nodes):
     assert violations(_recording(targets.messages[start:]), TALOS) == []
 
 
-def test_cancel_stops_within_the_stop_of_today_and_a_command_preempts(ros, nodes):
+def test_cancel_stops_within_the_stop_of_today_and_a_new_goal_or_a_command_preempts(ros, nodes):
     targets, _, proc = _start(ros, nodes)
     client = ActionClient(ros.node, WalkTo, "walk_to")
     assert client.wait_for_server(timeout_sec=10.0), proc.output()
@@ -182,8 +182,14 @@ def test_cancel_stops_within_the_stop_of_today_and_a_command_preempts(ros, nodes
     assert targets.messages[-1].step_index - _landed_at(targets, sent) <= 3
     assert targets.messages[-1].support == WalkTarget.SUPPORT_DOUBLE
 
-    # a gamepad that starts walking takes the walk; its timeout then stops it
+    # a new goal aborts the one in progress
+    first, feedback = _send(ros, client, 3.0, 0.0, 0.0)
+    assert ros.wait_for(lambda: len(feedback) >= 2, timeout=20.0)
     handle, feedback = _send(ros, client, 3.0, 0.0, 0.0)
+    response = _result(ros, first)
+    assert response.status == 6 and "new goal" in response.result.message  # ABORTED
+
+    # a gamepad that starts walking takes the walk from that one; its timeout then stops it
     assert ros.wait_for(lambda: len(feedback) >= 2, timeout=20.0)
     gamepad = ros.publisher(StepCommand, "step_command")
     assert ros.wait_for_subscriber(gamepad)
