@@ -52,11 +52,11 @@ def test_planned_footholds_are_dashed_outlines_of_their_soles() -> None:
         assert np.allclose(patch.get_edgecolor()[:3],
                            matplotlib.colors.to_rgb(SIDE_COLOURS[Side(int(side))]))
     labels = [t.get_text() for t in ax.get_legend().get_texts()]
-    assert "planned sole (footstep_plan)" in labels
+    assert "planned sole (footstep_plan), outlined in its side's colour" in labels
     plain = plot_top_view(rec, walked, P.foot_length, P.foot_width, "t").axes[0]
     assert all(p.get_fill() for p in plain.patches)
-    assert "planned sole (footstep_plan)" not in [
-        t.get_text() for t in plain.get_legend().get_texts()]
+    assert not any(t.get_text().startswith("planned sole")
+                   for t in plain.get_legend().get_texts())
 
 
 def test_time_series_shades_support_phases() -> None:

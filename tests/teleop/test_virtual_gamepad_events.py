@@ -139,9 +139,10 @@ def test_without_a_result_the_gamepad_cancels_its_goal_and_exits(ros, server, no
     gamepad = start_gamepad(nodes, tmp_path, "-p", "result_timeout:=0.5")
     assert ros.wait_for(lambda: gamepad.popen.poll() is not None, timeout=20.0)
     out = gamepad.output()
-    assert gamepad.popen.returncode == 0, out
+    assert gamepad.popen.returncode == 1, out  # a goal that did not do what the scenario asked
     assert server.outcomes == ["canceled", "canceled"]  # the scenario's cancel, the timeout's
     assert "no goal result 0.5 s after the scenario: canceling the goal in progress" in out
+    assert "1 goal(s) did not succeed: the goal of line 12" in out and "Traceback" not in out
 
 
 def test_a_scenario_with_goals_and_no_server_exits_1_saying_why(nodes, tmp_path):

@@ -59,10 +59,10 @@ def foothold_rows(bag: WalkBag) -> np.ndarray:
 
 
 def planned_rows(bag: WalkBag) -> np.ndarray | None:
-    """(K, 4) rows (x, y, yaw, side) of every footstep plan's footholds; None without plans."""
-    if not bag.plans:
-        return None
-    return np.concatenate([plan.footholds for plan in bag.plans])
+    """(K, 4) rows (x, y, yaw, side) of every footstep plan's footholds; None without any (an
+    empty plan is a stop, nothing to draw)."""
+    plans = [plan.footholds for plan in bag.plans if len(plan.footholds)]
+    return np.concatenate(plans) if plans else None
 
 
 def snapshot_samples(support: np.ndarray, phase: np.ndarray, step_index: np.ndarray,
@@ -138,8 +138,9 @@ def write_outputs(
         measured = {"measured_zmp": _trace(bag.measured_zmp), "true_com": _trace(bag.true_com)}
         extra = " measured ZMP, ground-truth CoM," if bag.true_com is not None else ""
         planned = planned_rows(bag)
-        plans = (f"; dashed: the {len(planned)} footholds of {len(bag.plans)} footstep plan"
-                 f"{'s' if len(bag.plans) > 1 else ''}" if planned is not None else "")
+        drawn = sum(1 for plan in bag.plans if len(plan.footholds))
+        plans = (f"; dashed: the {len(planned)} footholds of {drawn} footstep plan"
+                 f"{'s' if drawn > 1 else ''}" if planned is not None else "")
         top = plot_top_view(
             walk, foothold_rows(bag), params.foot_length, params.foot_width,
             f"{label}: CoM, ZMP reference,{extra} footholds from above (like Fig. 12), {steps} "

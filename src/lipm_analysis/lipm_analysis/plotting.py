@@ -80,7 +80,7 @@ def plot_top_view(
     ax.plot([], [], color=SIDE_COLOURS[Side.RIGHT], lw=6, alpha=0.3, label="right sole")
     if planned is not None and len(planned):
         ax.plot([], [], color="0.3", ls=PLANNED_SOLE["ls"], lw=PLANNED_SOLE["lw"],
-                label="planned sole (footstep_plan)")
+                label="planned sole (footstep_plan), outlined in its side's colour")
     ax.set_aspect("equal")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")

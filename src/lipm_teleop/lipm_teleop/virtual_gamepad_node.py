@@ -17,6 +17,7 @@ nobody follows) and exits once the cancel is answered, or after ``CANCEL_WAIT``.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from functools import partial
 
 from action_msgs.msg import GoalStatus
@@ -64,19 +65,33 @@ def ground_pose(x: float, y: float, yaw: float) -> Pose:
                 orientation=Quaternion(z=math.sin(0.5 * yaw), w=math.cos(0.5 * yaw)))
 
 
+@dataclass
+class _Sent:
+    """One goal sent: its label, whether the server has answered, whether the scenario asked to
+    cancel it (before its answer, if that was still on its way)."""
+
+    label: str
+    answered: bool = False
+    cancel: bool = False
+    cancel_pending: bool = False
+
+
 class GoalClient:
     """The scenario's WalkTo goals: sends them, logs their feedback (throttled) and results,
-    counts those still to end and cancels the one in progress."""
+    counts those still to end and those that did not do what the scenario asked, and cancels
+    the one in progress."""
 
-    def __init__(self, node: Node) -> None:
+    def __init__(self, node: Node, client: ActionClient | None = None) -> None:
+        """``client``: the node's walk_to ActionClient (made here by default)."""
         self._node = node
-        self._client = ActionClient(node, WalkTo, "walk_to")
+        self._client = client or ActionClient(node, WalkTo, "walk_to")
         self._throttle = Throttle(FEEDBACK_PERIOD)
-        self._active: ClientGoalHandle | None = None
-        self._answers = 0  # goals sent that the server has not accepted or rejected yet
-        self._cancel_on_accept = False
+        self._active: tuple[ClientGoalHandle, _Sent] | None = None
+        self._newest: _Sent | None = None
         self.pending = 0
         """Goals sent whose result has not come (the walk they set off may still go on)."""
+        self.failures: list[str] = []
+        """Goals rejected, or ended otherwise than succeeded or canceled by the scenario."""
 
     def server_ready(self) -> bool:
         return self._client.server_is_ready()
@@ -89,38 +104,41 @@ class GoalClient:
             position_tolerance=goal.position_tolerance, yaw_tolerance=goal.yaw_tolerance,
         )
         self.pending += 1
-        self._answers += 1
+        self._newest = sent = _Sent(label)
         self._node.get_logger().info(f"sending the {label}")
         future = self._client.send_goal_async(
             request, feedback_callback=partial(self._on_feedback, label)
         )
-        future.add_done_callback(partial(self._on_response, label))
+        future.add_done_callback(partial(self._on_response, sent))
 
-    def cancel(self) -> bool:
-        """Ask the server to cancel the goal in progress (the newest one sent: once accepted,
-        if its answer is still on its way); False when there is none."""
-        if self._answers:
-            self._cancel_on_accept = True
+    def cancel(self, asked: bool = True) -> bool:
+        """Ask the server to cancel the goal in progress: the newest one sent, once accepted if
+        its answer is still on its way; False when there is none. ``asked``: the scenario's
+        cancel (its canceled goal did what was asked), not the gamepad giving up on a result."""
+        newest = self._newest
+        if newest is not None and not newest.answered:
+            newest.cancel = asked
+            newest.cancel_pending = True
         elif self._active is not None:
-            self._active.cancel_goal_async()
+            handle, sent = self._active
+            sent.cancel = asked
+            handle.cancel_goal_async()
         else:
             return False
         return True
 
-    def _on_response(self, label: str, future: Future) -> None:
+    def _on_response(self, sent: _Sent, future: Future) -> None:
         handle: ClientGoalHandle = future.result()
-        self._answers -= 1
-        cancel = False
-        if not self._answers:  # the newest goal's answer: a cancel asked meanwhile is for it
-            cancel, self._cancel_on_accept = self._cancel_on_accept, False
+        sent.answered = True
         if not handle.accepted:
             self.pending -= 1
-            self._node.get_logger().warn(f"the {label} was rejected")
+            self.failures.append(f"the {sent.label} was rejected")
+            self._node.get_logger().warn(self.failures[-1])
             return
-        self._active = handle
-        if cancel:
+        self._active = (handle, sent)
+        if sent.cancel_pending:
             handle.cancel_goal_async()
-        handle.get_result_async().add_done_callback(partial(self._on_result, label, handle))
+        handle.get_result_async().add_done_callback(partial(self._on_result, sent, handle))
 
     def _on_feedback(self, label: str, message: WalkTo.Impl.FeedbackMessage) -> None:
         if not self._throttle.ready(label):
@@ -131,20 +149,22 @@ class GoalClient:
             f"{f.steps_taken} steps taken, {f.steps_remaining} to take"
         )
 
-    def _on_result(self, label: str, handle: ClientGoalHandle, future: Future) -> None:
+    def _on_result(self, sent: _Sent, handle: ClientGoalHandle, future: Future) -> None:
         self.pending -= 1
-        if handle is self._active:
+        if self._active is not None and self._active[0] is handle:
             self._active = None
         response = future.result()
         r = response.result
         status = STATUS_NAMES.get(response.status, f"ended with status {response.status}")
-        line = (f"the {label} {status}: position error {r.position_error:.3f} m, yaw error "
+        line = (f"the {sent.label} {status}: position error {r.position_error:.3f} m, yaw error "
                 f"{r.yaw_error:+.3f} rad, {r.steps_taken} steps ({r.message})")
         # one call site per severity: rclpy's logger refuses another severity at the same one
         if response.status == GoalStatus.STATUS_SUCCEEDED:
             self._node.get_logger().info(line)
-        else:
-            self._node.get_logger().warn(line)
+            return
+        self._node.get_logger().warn(line)
+        if not (response.status == GoalStatus.STATUS_CANCELED and sent.cancel):
+            self.failures.append(line)
 
 
 class VirtualGamepadNode(Node):
@@ -256,7 +276,8 @@ class VirtualGamepadNode(Node):
                 "of the goal in progress"
             )
         elif now >= self._results_by:
-            if self._canceled or not self._goals.cancel():
+            if self._canceled or not self._goals.cancel(asked=False):
+                self._goals.failures.append("no goal result, even after canceling it")
                 self._stop("scenario finished without the goal's result")
                 return
             self._canceled = True
@@ -267,8 +288,13 @@ class VirtualGamepadNode(Node):
             )
 
     def _stop(self, reason: str) -> None:
+        """End playing; exit 1 (``NodeFailure``) when a goal did not do what the scenario asked,
+        so that a demo cannot pass on a refused or failed goal."""
         self.get_logger().info(reason)
         self._timer.cancel()
+        if self._goals is not None and self._goals.failures:
+            raise NodeFailure(f"{len(self._goals.failures)} goal(s) did not succeed: "
+                              + "; ".join(self._goals.failures))
         self.context.try_shutdown()
 
 
