@@ -22,7 +22,14 @@ from lipm_walk_gen.params import WalkParams
 from lipm_walk_gen.pattern import Footstep
 from lipm_walk_gen.rotation import heading, wrap_angle
 from lipm_walk_gen.sources import CommandFilter
-from lipm_walk_gen.walk_to import compose, foot_at, plan_to, pose_error, walking_frame
+from lipm_walk_gen.walk_to import (
+    compose,
+    foot_at,
+    frame_of,
+    plan_to,
+    pose_error,
+    walking_frame,
+)
 
 pytestmark = pytest.mark.unit
 
@@ -251,7 +258,7 @@ def test_a_plan_too_short_to_stop_a_fast_walk_on_is_counted(count: int) -> None:
     feet, first = gen.stance_after_fixed()
     assert first is not None
     width = TALOS.step_width
-    here = compose(feet[first.other], (0.0, -0.5 * width * first.other.sign, 0.0))
+    here = frame_of(feet[first.other], first.other, width)
     ahead = compose(here, (0.1, 0.0, 0.0))
     plans = {1: [PlannedStep(first, foot_at(here, first, width))],
              2: [PlannedStep(first, foot_at(ahead, first, width)),

@@ -58,10 +58,15 @@ def foothold_rows(bag: WalkBag) -> np.ndarray:
     return np.array([(*f.position[:2], f.yaw, f.side) for f in feet]).reshape(-1, 4)
 
 
+def drawn_plans(bag: WalkBag) -> list[np.ndarray]:
+    """The footholds of each footstep plan that has some (an empty plan is a stop, nothing to
+    draw)."""
+    return [plan.footholds for plan in bag.plans if len(plan.footholds)]
+
+
 def planned_rows(bag: WalkBag) -> np.ndarray | None:
-    """(K, 4) rows (x, y, yaw, side) of every footstep plan's footholds; None without any (an
-    empty plan is a stop, nothing to draw)."""
-    plans = [plan.footholds for plan in bag.plans if len(plan.footholds)]
+    """(K, 4) rows (x, y, yaw, side) of every footstep plan's footholds; None without any."""
+    plans = drawn_plans(bag)
     return np.concatenate(plans) if plans else None
 
 
@@ -138,7 +143,7 @@ def write_outputs(
         measured = {"measured_zmp": _trace(bag.measured_zmp), "true_com": _trace(bag.true_com)}
         extra = " measured ZMP, ground-truth CoM," if bag.true_com is not None else ""
         planned = planned_rows(bag)
-        drawn = sum(1 for plan in bag.plans if len(plan.footholds))
+        drawn = len(drawn_plans(bag))
         plans = (f"; dashed: the {len(planned)} footholds of {drawn} footstep plan"
                  f"{'s' if drawn > 1 else ''}" if planned is not None else "")
         top = plot_top_view(

@@ -1,5 +1,5 @@
 """ROS 2 node `virtual_gamepad`: plays a scenario file as sensor_msgs/Joy, with its footstep
-plans and WalkTo goals, then exits 0.
+plans and WalkTo goals, then exits: 0, or 1 when a goal did not do what the scenario asked.
 
 The Joy messages have the layout of the chosen gamepad profile, so `teleop` with the same
 profile reads them as it would read that pad. Playback starts once `joy` (and `footstep_plan`
@@ -72,8 +72,8 @@ class _Sent:
 
     label: str
     answered: bool = False
-    cancel: bool = False
-    cancel_pending: bool = False
+    cancel_asked: bool = False  # by the scenario: a canceled end is what it wanted
+    cancel_on_answer: bool = False
 
 
 class GoalClient:
@@ -117,11 +117,11 @@ class GoalClient:
         cancel (its canceled goal did what was asked), not the gamepad giving up on a result."""
         newest = self._newest
         if newest is not None and not newest.answered:
-            newest.cancel = asked
-            newest.cancel_pending = True
+            newest.cancel_asked = asked
+            newest.cancel_on_answer = True
         elif self._active is not None:
             handle, sent = self._active
-            sent.cancel = asked
+            sent.cancel_asked = asked
             handle.cancel_goal_async()
         else:
             return False
@@ -136,7 +136,7 @@ class GoalClient:
             self._node.get_logger().warn(self.failures[-1])
             return
         self._active = (handle, sent)
-        if sent.cancel_pending:
+        if sent.cancel_on_answer:
             handle.cancel_goal_async()
         handle.get_result_async().add_done_callback(partial(self._on_result, sent, handle))
 
@@ -163,7 +163,7 @@ class GoalClient:
             self._node.get_logger().info(line)
             return
         self._node.get_logger().warn(line)
-        if not (response.status == GoalStatus.STATUS_CANCELED and sent.cancel):
+        if not (response.status == GoalStatus.STATUS_CANCELED and sent.cancel_asked):
             self.failures.append(line)
 
 

@@ -124,7 +124,7 @@ def plan_to(
     candidates = []
     for first in (first_side,) if first_side is not None else (Side.LEFT, Side.RIGHT):
         # the path starts from W as the support foot sees it (a foot at step width)
-        origin = _frame_of(feet[first.other], first.other, params.step_width)
+        origin = frame_of(feet[first.other], first.other, params.step_width)
         heading = math.atan2(goal[1] - origin[1], goal[0] - origin[0])
         far = math.hypot(goal[0] - origin[0], goal[1] - origin[1]) > STRAIGHT
         routes = [[goal]]
@@ -140,7 +140,7 @@ def plan_to(
     return min(candidates, key=len)
 
 
-def _frame_of(foot: Pose2, side: Side, width: float) -> Pose2:
+def frame_of(foot: Pose2, side: Side, width: float) -> Pose2:
     """The walking frame in which ``side``'s foot stands at ``foot``."""
     x, y, yaw = foot
     half = 0.5 * width * side.sign
