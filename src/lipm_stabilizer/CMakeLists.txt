@@ -50,13 +50,15 @@ ament_get_python_install_dir(_python_install_dir)
 # The extension module lipm_stabilizer._native. The dependencies' include directories come from
 # imported targets, hence are SYSTEM: their headers' warnings are not ours.
 Python3_add_library(_native MODULE WITH_SOABI
-  cpp/module.cpp cpp/whole_body_ik.cpp cpp/feed_forward.cpp)
+  cpp/module.cpp cpp/whole_body_ik.cpp cpp/feed_forward.cpp cpp/whole_body_tick.cpp)
 target_link_libraries(_native PRIVATE
   pinocchio::pinocchio
   eigenpy::eigenpy
   Boost::python${Python3_VERSION_MAJOR}${Python3_VERSION_MINOR}
   Python3::NumPy)
 target_compile_options(_native PRIVATE -Wall -Wextra $<$<CONFIG:Release>:-O2>)
+# WholeBodyTick.tick takes 16 arguments besides self, Boost.Python's default limit
+target_compile_definitions(_native PRIVATE BOOST_PYTHON_MAX_ARITY=20)
 # Find the libraries of a prefix off the loader's paths (pip's cmeel prefix) at run time.
 set_target_properties(_native PROPERTIES INSTALL_RPATH_USE_LINK_PATH TRUE)
 install(TARGETS _native LIBRARY DESTINATION "${_python_install_dir}/${PROJECT_NAME}")

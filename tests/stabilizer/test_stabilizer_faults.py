@@ -16,7 +16,7 @@ from dataclasses import replace
 import numpy as np
 import pinocchio as pin
 import pytest
-from failing_ik import FailingIK
+from failing_tick import FailingTick
 from stabilizer_walks import DT, GRAVITY
 
 from lipm_common.sides import SIDES, Side
@@ -194,7 +194,8 @@ def test_a_sample_from_the_future_never_holds_the_correction() -> None:
 # ---- failing ticks --------------------------------------------------------------------------
 def test_a_failing_tick_holds_the_last_posture_and_the_walk_recovers() -> None:
     stab = make()
-    stab._ik = FailingIK(stab._ik, raise_on={200, 201}, nan_on={400})  # at 1, 1.005 and 2 s
+    stab._whole_body_kernel = FailingTick(  # at 1, 1.005 and 2 s
+        stab._whole_body_kernel, raise_on={200, 201}, nan_on={400})
     outputs = run(stab, Pattern(), stamps(0.0, 4.0))
     faults = {round(t, 6): out for t, out in outputs if out.fault}
     assert sorted(faults) == [1.0, 1.005, 2.0]
@@ -215,7 +216,7 @@ def test_a_failing_tick_leaves_the_feedback_as_the_last_good_tick_did() -> None:
     """With a leaning IMU the corrections are under way; a failed tick neither resets them
     nor lets its own update through: the next good tick continues them."""
     stab = make()
-    stab._ik = FailingIK(stab._ik, raise_on={300})
+    stab._whole_body_kernel = FailingTick(stab._whole_body_kernel, raise_on={300})
     lean = pin.Quaternion(pin.exp3(np.array([0.0, 0.05, 0.0])) @ stab._imu_to_base.T).coeffs()
     pattern = Pattern()
     corrections = []
@@ -234,7 +235,8 @@ def test_failing_ticks_longer_than_max_target_gap_resume_by_the_blend() -> None:
     """Failed ticks coast for max_target_gap, then hold still; the next good tick resumes
     from the held posture by the blend."""
     stab = make()
-    stab._ik = FailingIK(stab._ik, raise_on=set(range(200, 300)))  # from 1 s to 1.5 s
+    stab._whole_body_kernel = FailingTick(  # from 1 s to 1.5 s
+        stab._whole_body_kernel, raise_on=set(range(200, 300)))
     outputs = run(stab, Pattern(), stamps(0.0, 3.0))
     failed = [out for _, out in outputs if out.fault]
     coasting = round(stab.params.max_target_gap / DT)
@@ -248,7 +250,7 @@ def test_failing_ticks_longer_than_max_target_gap_resume_by_the_blend() -> None:
 
 def test_the_first_tick_failing_has_no_posture_to_hold() -> None:
     stab = make()
-    stab._ik = FailingIK(stab._ik, raise_on={0})
+    stab._whole_body_kernel = FailingTick(stab._whole_body_kernel, raise_on={0})
     with pytest.raises(StabilizerFaultError, match="singular base Jacobian"):
         stab.update(Pattern().target(0.0))
 

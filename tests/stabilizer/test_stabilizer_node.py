@@ -213,7 +213,7 @@ def test_a_failing_tick_is_reported_and_the_node_walks_on(ros):
     import threading
 
     import rclpy
-    from failing_ik import FailingIK
+    from failing_tick import FailingTick
     from rclpy.executors import SingleThreadedExecutor
 
     from lipm_stabilizer.stabilizer_node import StabilizerNode
@@ -224,7 +224,9 @@ def test_a_failing_tick_is_reported_and_the_node_walks_on(ros):
     errors: list[BaseException] = []
     try:
         node = StabilizerNode()
-        node._core._ik = FailingIK(node._core._ik, raise_on={100, 101}, nan_on={200})
+        core = node._core
+        core._whole_body_kernel = FailingTick(core._whole_body_kernel, raise_on={100, 101},
+                                              nan_on={200})
         executor = SingleThreadedExecutor()
         executor.add_node(node)
 

@@ -34,5 +34,6 @@ struct Bodies {
 
 void expose_whole_body_ik();
 void expose_feed_forward();
+void expose_whole_body_tick();
 
 }  // namespace lipm

@@ -9,4 +9,5 @@ BOOST_PYTHON_MODULE(_native) {
   eigenpy::enableEigenPy();
   lipm::expose_whole_body_ik();
   lipm::expose_feed_forward();
+  lipm::expose_whole_body_tick();
 }

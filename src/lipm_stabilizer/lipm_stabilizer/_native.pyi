@@ -1,5 +1,7 @@
 """Type stub of the compiled kernels (``cpp/``, built by CMakeLists.txt as ``_native``)."""
 
+from typing import Any
+
 import numpy as np
 import pinocchio as pin
 
@@ -35,3 +37,20 @@ class FeedForward:
         wrench_left: np.ndarray, wrench_right: np.ndarray,
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, float, int, float]:
         """(tau, wrench_left, wrench_right, worst_effort_ratio, effort_clipped, base_residual)"""
+
+class WholeBodyTick:
+    """Sole targets, IK, joint rates and feed-forward torques of one tick in one call."""
+
+    def __init__(
+        self, ik: WholeBodyIK, feed_forward: FeedForward, reduced: pin.Model, full: pin.Model,
+        reduced_to_full_q: list[int], reduced_to_full_v: list[int], q_ref_full: np.ndarray,
+        mass: float,
+    ) -> None: ...
+    def tick(
+        self, left_position: np.ndarray, left_quaternion: np.ndarray,
+        right_position: np.ndarray, right_quaternion: np.ndarray, zmp: np.ndarray,
+        theta: np.ndarray, weight_left: float, weight_right: float, com: np.ndarray,
+        base_quaternion: np.ndarray, com_acceleration: np.ndarray, support: int, dt: float,
+        q_prev: np.ndarray | None, v_prev: np.ndarray | None, dt_prev: float,
+    ) -> tuple[Any, ...]:
+        """the fields of lipm_stabilizer.stabilizer.WholeBody, in order"""

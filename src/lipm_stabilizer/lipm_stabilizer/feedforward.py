@@ -95,6 +95,11 @@ class FeedForward:
         )
         self._gravity = self._m.gravity.linear.copy()
 
+    @property
+    def kernel(self) -> _native.FeedForward:
+        """The compiled Pinocchio part (which ``_native.WholeBodyTick`` calls)."""
+        return self._kernel
+
     def placement(self, frame_id: int) -> pin.SE3:
         """World placement of a whole-body frame at the configuration of the last ``compute``."""
         return pin.updateFramePlacement(self._m, self._d, frame_id)

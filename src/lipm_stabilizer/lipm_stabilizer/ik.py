@@ -71,6 +71,11 @@ class WholeBodyIK:
             settings.unreachable_threshold, settings.max_iterations, settings.initial_iterations,
         )
 
+    @property
+    def kernel(self) -> _native.WholeBodyIK:
+        """The compiled solver (which ``_native.WholeBodyTick`` calls)."""
+        return self._kernel
+
     def solve(
         self,
         left: pin.SE3,

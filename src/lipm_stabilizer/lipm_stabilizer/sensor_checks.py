@@ -15,7 +15,9 @@ from __future__ import annotations
 
 import math
 from collections import Counter
+from collections.abc import Mapping
 from dataclasses import dataclass
+from types import MappingProxyType
 from typing import Any
 
 import numpy as np
@@ -126,16 +128,21 @@ class Rejections:
     def __init__(self) -> None:
         self.counts: Counter[tuple[str, str]] = Counter()
         self.last: str = ""  # the reason of the last refusal, in words
+        self._diagnostics: Mapping[str, int] | None = None  # of the counts as they are
 
     def count(self, sensor: str, err: ImplausibleError) -> None:
         self.counts[(sensor, err.reason)] += 1
         self.last = str(err)
+        self._diagnostics = None
 
     def total(self, sensor: str) -> int:
         return sum(n for (s, _), n in self.counts.items() if s == sensor)
 
-    def diagnostics(self) -> dict[str, int]:
-        """``rejected_<sensor>`` totals, and ``rejected_<sensor>_<reason>`` where non-zero."""
-        out = {f"rejected_{s}": self.total(s) for s in SENSORS}
-        out.update((f"rejected_{s}_{r}", n) for (s, r), n in sorted(self.counts.items()))
-        return out
+    def diagnostics(self) -> Mapping[str, int]:
+        """``rejected_<sensor>`` totals, and ``rejected_<sensor>_<reason>`` where non-zero; a
+        read-only snapshot, made again only after a refusal (every tick reports it)."""
+        if self._diagnostics is None:
+            out = {f"rejected_{s}": self.total(s) for s in SENSORS}
+            out.update((f"rejected_{s}_{r}", n) for (s, r), n in sorted(self.counts.items()))
+            self._diagnostics = MappingProxyType(out)
+        return self._diagnostics

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, replace
 from typing import Any, NamedTuple
 
@@ -31,10 +32,11 @@ import pinocchio as pin
 
 from lipm_common.sides import SIDES, Side, Support
 
+from . import _native
 from .feedback import InclinationControl, WorldWrench, ZmpFeedback, tilt_of, zmp_from_wrenches
-from .feedforward import FeedForward, FeedForwardResult, load_shares
+from .feedforward import FeedForward, load_shares
 from .frames import heading
-from .ik import IKResult, IKSettings, WholeBodyIK
+from .ik import IKSettings, WholeBodyIK
 from .params import StabilizerParams
 from .resume import Blend, Tasks
 from .robot_model import RobotModel, load_robot, resolve_robot_files
@@ -58,6 +60,11 @@ def _rotation(quat_xyzw: np.ndarray) -> np.ndarray:
     return pin.Quaternion(quat_xyzw).matrix()
 
 
+def _quaternion(rotation: np.ndarray) -> np.ndarray:
+    """Unit quaternion x, y, z, w of a rotation matrix."""
+    return pin.Quaternion(rotation).coeffs()
+
+
 _CONTACT = {s: tuple(float(s.carries(side)) for side in SIDES) for s in Support}
 """Whether each foot (left, right) is on the ground in each support phase."""
 
@@ -73,8 +80,69 @@ class Output:
     base_velocity: np.ndarray  # linear, angular [m/s, rad/s], base frame: since the last output
     floor: float  # [m] height of the lower sole target: where the robot stands (REP-120)
     measured_zmp: np.ndarray | None
-    diagnostics: dict[str, Any]
+    diagnostics: Mapping[str, Any]
     fault: str = ""  # why this tick failed and coasted or held the posture ("" when it did not)
+
+
+class Diagnostics(Mapping[str, Any]):
+    """What one tick reports on ``/diagnostics``, put into words when first read: most ticks'
+    never are (the node reports once a second). Made of what the tick saw (``_tick``'s
+    ``report``: the state it leaves has moved on by then)."""
+
+    __slots__ = ("_report", "_values")
+
+    def __init__(self, report: tuple[Any, ...]) -> None:
+        self._report: tuple[Any, ...] | None = report
+        self._values: dict[str, Any] | None = None
+
+    def _dict(self) -> dict[str, Any]:
+        if self._values is None:
+            assert self._report is not None
+            self._values, self._report = _diagnostics(*self._report), None
+        return self._values
+
+    def __getitem__(self, key: str) -> Any:
+        return self._dict()[key]
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._dict())
+
+    def __len__(self) -> int:
+        return len(self._dict())
+
+
+def _diagnostics(
+    body: WholeBody, theta: np.ndarray, offset: np.ndarray, counters: tuple[int, int, int, bool],
+    rejections: Mapping[str, int], step_offset: dict[Side, np.ndarray],
+    capture_point_error: np.ndarray, compute_time: float,
+) -> dict[str, Any]:
+    unreachable_ticks, faults, resumes, resuming = counters
+    return {
+        "foot_position_error": body.foot_position_error,
+        "foot_orientation_error": body.foot_orientation_error,
+        "com_error": body.com_error,
+        "base_orientation_error": body.base_orientation_error,
+        "ik_iterations": body.ik_iterations,
+        "limit_hits": body.limit_hits,
+        "velocity_limited": body.velocity_limited,
+        "unreachable": body.unreachable,
+        "unreachable_ticks": unreachable_ticks,
+        **rejections,
+        "fault": "",
+        "faults": faults,
+        "resumes": resumes,
+        "resuming": resuming,
+        "inclination_correction": theta.copy(),
+        "com_offset": offset.copy(),
+        "step_offset_left": step_offset[Side.LEFT].copy(),
+        "step_offset_right": step_offset[Side.RIGHT].copy(),
+        "capture_point_error": capture_point_error.copy(),
+        "worst_effort_ratio": body.worst_effort_ratio,
+        "effort_clipped": body.effort_clipped,
+        "dynamics_residual": body.dynamics_residual,
+        "ik_time": body.ik_time,
+        "compute_time": compute_time,
+    }
 
 
 STAMP_RESOLUTION = 1e-6
@@ -121,6 +189,39 @@ class _Plan(NamedTuple):
     com: np.ndarray
 
 
+class WholeBody(NamedTuple):
+    """The whole-body part of one tick (``Stabilizer._whole_body_plain`` defines it)."""
+
+    q: np.ndarray  # reduced configuration (floating base and legs): the IK's solution
+    v: np.ndarray  # reduced velocity: since the last output
+    joint_positions: np.ndarray  # every actuated joint
+    joint_velocities: np.ndarray
+    tau: np.ndarray  # feed-forward effort, clipped to the URDF limits
+    base_position: np.ndarray
+    base_orientation: np.ndarray  # x, y, z, w
+    base_velocity: np.ndarray  # linear, angular, base frame
+    floor: float  # height of the lower sole target
+    finite: bool  # the configuration, both rates and the torques
+    foot_position_error: float  # the IK's (``IKResult``)
+    foot_orientation_error: float
+    com_error: float
+    base_orientation_error: float
+    ik_iterations: int
+    limit_hits: int
+    velocity_limited: bool
+    unreachable: bool
+    left_wrench: np.ndarray  # the feed-forward's contact wrenches (``FeedForwardResult``)
+    right_wrench: np.ndarray
+    worst_effort_ratio: float
+    effort_clipped: int
+    dynamics_residual: float
+    ik_time: float  # [s] the IK solve alone
+
+
+NO_TILT = np.zeros(2)
+"""An inclination correction of zero."""
+
+
 def load(params: StabilizerParams) -> RobotModel:
     """The robot model the parameters name."""
     urdf, srdf = resolve_robot_files(params.robot, params.urdf_path, params.srdf_path)
@@ -150,6 +251,10 @@ class Stabilizer:
             ),
         )
         self._ff = FeedForward(r)
+        self._whole_body_kernel = _native.WholeBodyTick(
+            self._ik.kernel, self._ff.kernel, r.reduced, r.full, r.reduced_to_full_q.tolist(),
+            r.reduced_to_full_v.tolist(), r.q_ref_full, r.mass,
+        )
         self._inclination = InclinationControl(
             p.inclination_gain,
             p.inclination_rate_gain,
@@ -193,7 +298,7 @@ class Stabilizer:
         self._contact: tuple[float, ...] = (1.0, 1.0)
         self._q_prev: np.ndarray | None = None  # reduced
         self._v_prev: np.ndarray | None = None  # None: not known yet (first output)
-        self._ff_prev: FeedForwardResult | None = None
+        self._planned_wrenches: tuple[np.ndarray, np.ndarray] | None = None  # last output's
         self._dt_prev = p.dt  # the interval of _v_prev
         self._stamp_prev: float | None = None
         self._last: Output | None = None  # the last good output
@@ -290,8 +395,8 @@ class Stabilizer:
         without fresh wrenches. Third: per foot with a fresh wrench, whether its vertical
         force is at least ``min_contact_force``."""
         fresh = [w for w in self._wrench.values() if self._fresh(stamp, w.stamp)]
-        ff = self._ff_prev
-        if not fresh or ff is None:
+        planned_wrenches = self._planned_wrenches
+        if not fresh or planned_wrenches is None:
             return None, None, {}
         soles = {s: self._ff.placement(f).translation.tolist() for s, f in self._sole_frame.items()}
         world = []
@@ -304,7 +409,7 @@ class Stabilizer:
             world.append(WorldWrench(force, moment.tolist(), soles[w.side][2]))
             loaded[w.side] = force[2] >= self.params.min_contact_force
         planned = []
-        for side, wrench in zip(SIDES, (ff.left_wrench, ff.right_wrench), strict=True):
+        for side, wrench in zip(SIDES, planned_wrenches, strict=True):
             force = wrench[:3].tolist()
             moment = wrench[3:] + cross(soles[side], force)
             planned.append(WorldWrench(force, moment.tolist(), soles[side][2]))
@@ -312,12 +417,13 @@ class Stabilizer:
         return zmp_from_wrenches(world, limit), zmp_from_wrenches(planned, limit), loaded
 
     # ---- the stages of a tick -----------------------------------------------------------------
-    def _sense(self, target: Target, base_rotation: np.ndarray) -> _Sensed:
+    def _sense(self, target: Target) -> _Sensed:
         """The fresh IMU's tilt against the planned base orientation, the fresh wrenches' ZMP."""
         imu = self._imu
         tilt = tilt_rate = None
         if imu is not None and self._fresh(target.stamp, imu.stamp):
-            tilt, tilt_rate = tilt_of(imu.base_rotation, base_rotation), imu.angular_velocity[:2]
+            orientation = _rotation(target.base_orientation)
+            tilt, tilt_rate = tilt_of(imu.base_rotation, orientation), imu.angular_velocity[:2]
         zmp, planned, loaded = self._zmps(target.stamp)
         error = None if zmp is None or planned is None else (zmp - planned)[:2]
         return _Sensed(tilt, tilt_rate, zmp, error, loaded)
@@ -353,35 +459,40 @@ class Stabilizer:
         )
         return self._contact
 
+    @staticmethod
     def _foot_targets(
-        self, target: Target, plan: _Plan, theta: np.ndarray, weights: tuple[float, ...]
+        left_quaternion: np.ndarray, right_quaternion: np.ndarray,
+        positions: tuple[np.ndarray, np.ndarray], zmp: np.ndarray, theta: np.ndarray,
+        weights: tuple[float, ...],
     ) -> list[pin.SE3]:
-        """Sole targets at the plan's positions, each rotated about the plan's ZMP by its
-        ``weights`` share of the inclination correction theta."""
+        """Sole targets at ``positions``, each rotated about the ZMP by its ``weights`` share
+        of the inclination correction theta."""
         feet = []
-        quats = (target.left_foot[1], target.right_foot[1])
         tilted = bool(theta.any())
-        zmp = plan.zmp
-        for pos, quat, weight in zip(plan.feet, quats, weights, strict=True):
+        for pos, quat, weight in zip(positions, (left_quaternion, right_quaternion), weights,
+                                     strict=True):
             foot = pin.XYZQUATToSE3(np.concatenate((pos, quat)))
             if weight > 0.0 and tilted:
                 tilt = pin.exp3(np.array([theta[0], theta[1], 0.0]) * weight)
-                foot = pin.SE3(tilt @ foot.rotation, zmp + tilt @ (pos - zmp))
+                foot = pin.SE3(tilt, zmp) * pin.SE3(foot.rotation, pos - zmp)  # about the ZMP
             feet.append(foot)
         return feet
 
-    def _rates(self, q: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
+    def _rates(
+        self, q: np.ndarray, q_prev: np.ndarray | None, v_prev: np.ndarray | None, dt: float,
+        dt_prev: float,
+    ) -> tuple[np.ndarray, np.ndarray]:
         """Joint velocity and acceleration: backward differences of the published postures
         (the acceleration zero while the previous velocity is not known). Each velocity is
         the mean over its interval, so two of them lie half of each interval apart: after a
         gap that spacing, not the tick, divides their difference."""
         nv = self.robot.reduced.nv
-        if self._q_prev is None:
+        if q_prev is None:
             return np.zeros(nv), np.zeros(nv)
-        v = pin.difference(self.robot.reduced, self._q_prev, q) / dt
-        if self._v_prev is None:
+        v = pin.difference(self.robot.reduced, q_prev, q) / dt
+        if v_prev is None:
             return v, np.zeros(nv)
-        return v, (v - self._v_prev) / (0.5 * (dt + self._dt_prev))
+        return v, (v - v_prev) / (0.5 * (dt + dt_prev))
 
     def _posture(self, q: np.ndarray) -> Tasks:
         """The IK targets that the reduced configuration q meets exactly."""
@@ -423,61 +534,119 @@ class Stabilizer:
         return tuple(vars(law).copy() for law in laws), self._contact, self._blend.state()
 
     def _tick(self, target: Target, dt: float, resume: bool, start: float) -> Output:
-        r = self.robot
-        base_rot = _rotation(target.base_orientation)
-        sensed = self._sense(target, base_rot)
+        sensed = self._sense(target)
         height = target.com[2] - target.zmp[2]
         theta = self._inclination.update(sensed.tilt, sensed.tilt_rate, dt)
         offset = self._zmp.update(sensed.zmp_error, sensed.tilt, height, dt)
         plan = self._adjusted_plan(target, sensed, height, dt)
         weights = self._ramp_contacts(target.support, dt)
-        left, right = self._foot_targets(target, plan, theta, weights)
         com, com_acc = plan.com, target.com_acceleration
         if offset.any():
             com = com + np.array([offset[0], offset[1], 0.0])
             acc = self._zmp.acceleration
             com_acc = com_acc + np.array([acc[0], acc[1], 0.0])
-        tasks = Tasks(left, right, com, base_rot)
+        live = None
         if resume and self._q_prev is not None:  # the robot stood at its last posture since
             self._ik.hold(self._q_prev)
-            self._v_prev = np.zeros(r.reduced.nv)
-            self._blend.start(target.stamp, self._posture(self._q_prev), tasks)
-        if self._blend.active:
-            tasks = self._blend.apply(target.stamp, tasks)
-        ik_start = time.perf_counter()
-        res = self._ik.solve(*tasks, dt)
-        ik_time = time.perf_counter() - ik_start
-
-        q = res.q
-        v, a = self._rates(q, dt)
-        q_full, v_full = r.full_q(q), r.full_v(v)
-        ff = self._ff.compute(q_full, v_full, r.full_v(a), target.support, plan.zmp, com_acc)
-        out = Output(
-            joint_names=list(r.joint_names),
-            q=q_full[7:].copy(),
-            v=v_full[6:],
-            tau=ff.tau,
-            base_position=q_full[0:3].copy(),
-            base_orientation=q_full[3:7].copy(),
-            base_velocity=v_full[:6].copy(),
-            floor=min(float(tasks.left.translation[2]), float(tasks.right.translation[2])),
-            measured_zmp=sensed.zmp,
-            diagnostics={},
-        )
-        if not (np.isfinite(q_full).all() and np.isfinite(v).all() and np.isfinite(a).all()
-                and np.isfinite(ff.tau).all()):
+            self._v_prev = np.zeros(self.robot.reduced.nv)
+            live = self._tasks(target, plan, theta, weights, com)
+            self._blend.start(target.stamp, self._posture(self._q_prev), live)
+        if self._blend.active:  # the blended targets, tilted already
+            if live is None:
+                live = self._tasks(target, plan, theta, weights, com)
+            tasks = self._blend.apply(target.stamp, live)
+            left, right = tasks.left, tasks.right
+            soles = (left.translation, _quaternion(left.rotation), right.translation,
+                     _quaternion(right.rotation), plan.zmp, NO_TILT, 0.0, 0.0, tasks.com,
+                     _quaternion(tasks.base_rotation))
+        else:
+            soles = (plan.feet[0], target.left_foot[1], plan.feet[1], target.right_foot[1],
+                     plan.zmp, theta, weights[0], weights[1], com, target.base_orientation)
+        body = WholeBody(*self._whole_body_kernel.tick(
+            *soles, com_acc, int(target.support), dt, self._q_prev, self._v_prev, self._dt_prev))
+        if not body.finite:
             raise FloatingPointError("the output is not finite")
         # the first output's velocity is not a difference: the next acceleration is not known
-        self._v_prev = v if self._q_prev is not None else None
-        self._q_prev, self._ff_prev, self._dt_prev = q, ff, dt
+        self._v_prev = body.v if self._q_prev is not None else None
+        self._q_prev, self._dt_prev = body.q, dt
+        self._planned_wrenches = body.left_wrench, body.right_wrench
         self._stamp_prev = target.stamp
         self.resumes += resume and self._last is not None
+        self.unreachable_ticks += body.unreachable
+        stepping = self._stepping
+        report = (body, theta, offset,
+                  (self.unreachable_ticks, self.faults, self.resumes, self._blend.active),
+                  self.rejections.diagnostics(), stepping.offset, stepping.error,
+                  time.perf_counter() - start)
+        out = Output(
+            joint_names=list(self.robot.joint_names),
+            q=body.joint_positions,
+            v=body.joint_velocities,
+            tau=body.tau,
+            base_position=body.base_position,
+            base_orientation=body.base_orientation,
+            base_velocity=body.base_velocity,
+            floor=body.floor,
+            measured_zmp=sensed.zmp,
+            diagnostics=Diagnostics(report),
+        )
         self._last, self._held, self._coasted = out, False, None
-        self.unreachable_ticks += res.unreachable
-        out.diagnostics.update(self._diagnostics(res, ff, theta, offset))
-        out.diagnostics["ik_time"] = ik_time
-        out.diagnostics["compute_time"] = time.perf_counter() - start
         return out
+
+    def _tasks(
+        self, target: Target, plan: _Plan, theta: np.ndarray, weights: tuple[float, ...],
+        com: np.ndarray,
+    ) -> Tasks:
+        """The IK's targets of a tick (what ``_whole_body_plain`` makes of its arguments)."""
+        left, right = self._foot_targets(target.left_foot[1], target.right_foot[1], plan.feet,
+                                         plan.zmp, theta, weights)
+        return Tasks(left, right, com, _rotation(target.base_orientation))
+
+    def _whole_body_plain(
+        self,
+        left_position: np.ndarray,
+        left_quaternion: np.ndarray,
+        right_position: np.ndarray,
+        right_quaternion: np.ndarray,
+        zmp: np.ndarray,
+        theta: np.ndarray,
+        weight_left: float,
+        weight_right: float,
+        com: np.ndarray,
+        base_quaternion: np.ndarray,
+        com_acceleration: np.ndarray,
+        support: int,
+        dt: float,
+        q_prev: np.ndarray | None,
+        v_prev: np.ndarray | None,
+        dt_prev: float,
+    ) -> WholeBody:
+        """The whole-body part of a tick, step by step: the sole targets (quaternions x, y, z,
+        w) tilted about the ZMP by their weight's share of theta, the IK, the joint rates
+        since the previous output (q_prev, v_prev over dt_prev; None: none yet), the
+        feed-forward torques. The compiled ``_native.WholeBodyTick`` is its exact replacement
+        (tests/stabilizer/test_whole_body_kernel.py) that every tick runs."""
+        r = self.robot
+        left, right = self._foot_targets(left_quaternion, right_quaternion,
+                                         (left_position, right_position), zmp, theta,
+                                         (weight_left, weight_right))
+        ik_start = time.perf_counter()
+        res = self._ik.solve(left, right, com, _rotation(base_quaternion), dt)
+        ik_time = time.perf_counter() - ik_start
+        v, a = self._rates(res.q, q_prev, v_prev, dt, dt_prev)
+        q_full, v_full = r.full_q(res.q), r.full_v(v)
+        ff = self._ff.compute(q_full, v_full, r.full_v(a), Support(support), zmp,
+                              com_acceleration)
+        finite = bool(np.isfinite(q_full).all() and np.isfinite(v).all()
+                      and np.isfinite(a).all() and np.isfinite(ff.tau).all())
+        return WholeBody(
+            res.q, v, q_full[7:], v_full[6:], ff.tau, q_full[0:3], q_full[3:7], v_full[:6],
+            min(float(left.translation[2]), float(right.translation[2])), finite,
+            res.foot_position_error, res.foot_orientation_error, res.com_error,
+            res.base_orientation_error, res.iterations, res.limit_hits, res.velocity_limited,
+            res.unreachable, ff.left_wrench, ff.right_wrench, ff.worst_effort_ratio,
+            ff.effort_clipped, ff.base_residual, ik_time,
+        )
 
     def _hold(self, target: Target, state: tuple[Any, ...], reason: str) -> Output:
         """The output of a failed tick, and what the failure may have poisoned put back as it
@@ -520,31 +689,3 @@ class Stabilizer:
             base_orientation=q_full[3:7].copy(), base_velocity=v_full[:6].copy(),
             measured_zmp=None, diagnostics=diagnostics, fault=reason,
         )
-
-    def _diagnostics(
-        self, res: IKResult, ff: FeedForwardResult, theta: np.ndarray, offset: np.ndarray,
-    ) -> dict[str, Any]:
-        return {
-            "foot_position_error": res.foot_position_error,
-            "foot_orientation_error": res.foot_orientation_error,
-            "com_error": res.com_error,
-            "base_orientation_error": res.base_orientation_error,
-            "ik_iterations": res.iterations,
-            "limit_hits": res.limit_hits,
-            "velocity_limited": res.velocity_limited,
-            "unreachable": res.unreachable,
-            "unreachable_ticks": self.unreachable_ticks,
-            **self.rejections.diagnostics(),
-            "fault": "",
-            "faults": self.faults,
-            "resumes": self.resumes,
-            "resuming": self._blend.active,
-            "inclination_correction": theta.copy(),
-            "com_offset": offset.copy(),
-            "step_offset_left": self._stepping.offset[Side.LEFT].copy(),
-            "step_offset_right": self._stepping.offset[Side.RIGHT].copy(),
-            "capture_point_error": self._stepping.error.copy(),
-            "worst_effort_ratio": ff.worst_effort_ratio,
-            "effort_clipped": ff.effort_clipped,
-            "dynamics_residual": ff.base_residual,
-        }

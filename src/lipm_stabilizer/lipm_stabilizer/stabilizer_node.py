@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import time
 from array import array
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from functools import partial
 from typing import Any
 
@@ -213,7 +213,7 @@ class StabilizerNode(Node):
             header=Header(frame_id=p.base_frame), child_frame_id=p.footprint_frame)
         self._footprint_frame = p.footprint_frame
         self._zmp = PointStamped()
-        self._last_diagnostics: dict = {}
+        self._last_diagnostics: Mapping[str, Any] = {}
         self._rejected_targets = 0
         self._faults_reported = 0
         self._last_stamp: tuple[tuple[int, int], str] | None = None
