@@ -87,18 +87,20 @@ class InclinationControl:
     def __init__(self, gain: float, rate_gain: float, time_constant: float, limit: float):
         self._k, self._kd, self._T, self._limit = gain, rate_gain, time_constant, limit
         self.theta = np.zeros(2)
+        self._zero = True  # theta is zero (it changes only in update)
 
     def update(
         self, tilt: np.ndarray | None, tilt_rate: np.ndarray | None, dt: float
     ) -> np.ndarray:
         if tilt is None or tilt_rate is None:
-            if not self.theta.any():
+            if self._zero:
                 return self.theta
             target = np.zeros(2)
         else:
             target = self._k * tilt + self._kd * tilt_rate
-        self.theta = self.theta + (target - self.theta) * (1.0 - np.exp(-dt / self._T))
-        np.clip(self.theta, -self._limit, self._limit, out=self.theta)
+        theta = self.theta + (target - self.theta) * (1.0 - np.exp(-dt / self._T))
+        self.theta = np.clip(theta, -self._limit, self._limit)
+        self._zero = not self.theta.any()
         return self.theta
 
 
@@ -117,6 +119,7 @@ class ZmpFeedback:
         self.velocity = np.zeros(2)  # dx_dot
         self.acceleration = np.zeros(2)  # u = dx_ddot of the last tick
         self.bias = np.zeros(2)  # b: CoM error the ZMP shows and the tilt does not
+        self.idle = True  # offset, velocity and bias zero (they change only in update)
 
     def update(
         self, zmp_error: np.ndarray | None, tilt: np.ndarray | None, height: float, dt: float
@@ -124,8 +127,7 @@ class ZmpFeedback:
         """Advance one tick; ``zmp_error`` = measured - feed-forward ZMP (x, y) and ``tilt``
         the body's (``tilt_of``, world x, y), each None when not measured; ``height`` of the
         CoM above the ZMP."""
-        idle = not (self.offset.any() or self.velocity.any() or self.bias.any())
-        if zmp_error is None and tilt is None and idle:
+        if zmp_error is None and tilt is None and self.idle:
             return self.offset
         # the commanded posture rotated about the support by the tilt: CoM moved by r x (0, 0, h)
         lean = np.zeros(2) if tilt is None else height * np.array([tilt[1], -tilt[0]])
@@ -141,4 +143,5 @@ class ZmpFeedback:
             velocity = np.where(beyond, 0.0, velocity)
             u = np.where(beyond, 0.0, u)
         self.acceleration, self.velocity, self.offset = u, velocity, offset
+        self.idle = not (offset.any() or velocity.any() or self.bias.any())
         return self.offset

@@ -452,10 +452,13 @@ class Stabilizer:
     def _ramp_contacts(self, support: Support, dt: float) -> tuple[float, ...]:
         """Each sole's share of the inclination correction: 1 in contact, 0 in the air, ramped
         over the correction's time constant so that a contact change does not jerk the foot."""
+        target = _CONTACT[support]
+        if self._contact == target:  # settled (most ticks)
+            return target
         ramp = dt / self.params.inclination_time_constant
         self._contact = tuple(
             w + min(max(contact - w, -ramp), ramp)
-            for w, contact in zip(self._contact, _CONTACT[support], strict=True)
+            for w, contact in zip(self._contact, target, strict=True)
         )
         return self._contact
 
@@ -530,8 +533,9 @@ class Stabilizer:
     def _feedback_state(self) -> tuple[Any, ...]:
         """What the feedback carries from tick to tick (the laws rebind their states, never
         change them in place, so copies of their attributes keep them)."""
-        laws = (self._inclination, self._zmp, self._stepping)
-        return tuple(vars(law).copy() for law in laws), self._contact, self._blend.state()
+        laws = (vars(self._inclination).copy(), vars(self._zmp).copy(),
+                vars(self._stepping).copy())
+        return laws, self._contact, self._blend.state()
 
     def _tick(self, target: Target, dt: float, resume: bool, start: float) -> Output:
         sensed = self._sense(target)
@@ -541,7 +545,7 @@ class Stabilizer:
         plan = self._adjusted_plan(target, sensed, height, dt)
         weights = self._ramp_contacts(target.support, dt)
         com, com_acc = plan.com, target.com_acceleration
-        if offset.any():
+        if not self._zmp.idle and offset.any():
             com = com + np.array([offset[0], offset[1], 0.0])
             acc = self._zmp.acceleration
             com_acc = com_acc + np.array([acc[0], acc[1], 0.0])
