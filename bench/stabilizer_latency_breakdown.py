@@ -64,7 +64,7 @@ def main() -> int:
             node.destroy_subscription(sub)
     row: dict[str, int] = {}
     rows: list[dict[str, int]] = []
-    publish, update = node._pub_joints.publish, node._core.update
+    publish, update = node._pub_command.publish, node._core.update
     cached = []
 
     def timed_update(target):
@@ -91,7 +91,7 @@ def main() -> int:
         rows.append(dict(row))
 
     node._core.update = timed_update
-    node._pub_joints.publish = timed_publish
+    node._pub_command.publish = timed_publish
     node.create_subscription(
         WalkTarget, "walk_target", on_target, QoSProfile(depth=100), raw=True
     )

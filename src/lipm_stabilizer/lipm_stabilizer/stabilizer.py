@@ -24,7 +24,7 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Iterator, Mapping
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from typing import Any, NamedTuple
 
 import numpy as np
@@ -69,8 +69,9 @@ _CONTACT = {s: tuple(float(s.carries(side)) for side in SIDES) for s in Support}
 """Whether each foot (left, right) is on the ground in each support phase."""
 
 
-@dataclass(frozen=True)
-class Output:
+class Output(NamedTuple):
+    """The joint command of one tick (a NamedTuple: a fifth of a frozen dataclass's cost)."""
+
     joint_names: list[str]  # every actuated joint, URDF names
     q: np.ndarray
     v: np.ndarray
@@ -433,10 +434,12 @@ class Stabilizer:
         them, the reference ZMP and the CoM by the shares the feet carry."""
         stepping = self._stepping
         support = target.support
-        support_quaternion = target.right_foot[1] if support == Support.RIGHT else (
-            target.left_foot[1])
-        steps = stepping.update(support, sensed.tilt, sensed.tilt_rate, height,
-                                heading(support_quaternion), sensed.loaded, dt)
+        yaw = 0.0  # the support sole's heading: used only with a tilt to step against
+        if sensed.tilt is not None:
+            yaw = heading(target.right_foot[1] if support == Support.RIGHT else (
+                target.left_foot[1]))
+        steps = stepping.update(support, sensed.tilt, sensed.tilt_rate, height, yaw,
+                                sensed.loaded, dt)
         left, right = target.left_foot[0], target.right_foot[0]
         if not stepping.active():
             return _Plan((left, right), target.zmp, target.com)
@@ -688,8 +691,8 @@ class Stabilizer:
         q_full, v_full = r.full_q(q), r.full_v(v)
         self._ff.place(r.full_q(good))
         diagnostics = {**last.diagnostics, "fault": reason, "faults": self.faults}
-        return replace(
-            last, q=q_full[7:].copy(), v=v_full[6:], base_position=q_full[0:3].copy(),
+        return last._replace(
+            q=q_full[7:].copy(), v=v_full[6:], base_position=q_full[0:3].copy(),
             base_orientation=q_full[3:7].copy(), base_velocity=v_full[:6].copy(),
             measured_zmp=None, diagnostics=diagnostics, fault=reason,
         )
