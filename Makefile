@@ -11,7 +11,7 @@ SCENARIO ?= paper_experiment
 SIM ?= 0
 RTF ?= 0.5
 
-.PHONY: setup build test test-unit lint bench reliability sim-eval demo clean
+.PHONY: setup build test test-unit lint bench bench-peers reliability sim-eval demo clean
 
 setup build:
 	@bash scripts/setup.sh
@@ -31,6 +31,14 @@ lint: setup
 # make bench is a quick pass.
 bench: setup
 	@$(IN_ENV) python bench/run_benches.py
+
+# Side by side with PlaCo and pink (bench/peers.py; neither in make bench nor in make test): the
+# peers in a venv of their own, .venv-peers, made and pip-installed from
+# bench/peers-requirements.txt on the first run (again when that file changes). PEERS_ROUNDS
+# (default 10) rounds of every row on both sides, in alternating order.
+PEERS_ROUNDS ?= 10
+bench-peers: setup
+	@$(IN_ENV) python bench/peers.py --rounds "$(PEERS_ROUNDS)"
 
 # The reliability suite at length (minutes; tests/ros/test_reliability.py is its short version):
 # garbage sensors, killed and restarted nodes, target gaps, floods, parameter fuzz, a soak.
