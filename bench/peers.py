@@ -620,7 +620,7 @@ def report(bench: Bench, walk: Walk, setup: dict[str, Any], why: dict[str, str],
               f"daqp {v['daqp']}, qpsolvers {v['qpsolvers']}, pin {v['pin']}, "
               f"numpy {v['numpy']}")
     print(f"ours: Python {sys.version.split()[0]}, pin {metadata.version('pin')}, "
-          f"numpy {np.__version__}; commit {commit()}")
+          f"numpy {np.__version__}; {provenance()}")
     print("timing: time.perf_counter_ns, garbage collector disabled while timing, both sides")
     print(f"machine: {machine_note()}")
     for key, error in bench.errors.items():
@@ -665,12 +665,28 @@ def main() -> int:
     return 0
 
 
-def commit() -> str:
+def provenance() -> str:
+    """Which code of ours was measured: the walk generator of src/ at this checkout's commit,
+    the stabilizer of install/ (its build: the compiled kernels exist only there)."""
+    import lipm_stabilizer.stabilizer as module
+
     done = subprocess.run(["git", "-C", str(REPO), "rev-parse", "--short", "HEAD"],
                           capture_output=True, text=True)
     dirty = subprocess.run(["git", "-C", str(REPO), "status", "--porcelain", "--", "src"],
                            capture_output=True, text=True).stdout.strip()
-    return (done.stdout.strip() or "unknown") + (" (src/ modified)" if dirty else "")
+    imported = Path(module.__file__)
+    kernels = sorted(imported.parent.glob("_native*.so"))
+    when = "at an unknown time"
+    if kernels:
+        when = time.strftime("%Y-%m-%d %H:%M", time.localtime(kernels[0].stat().st_mtime))
+    source = REPO / "src" / "lipm_stabilizer" / "lipm_stabilizer" / "stabilizer.py"
+    same = source.exists() and source.read_bytes() == imported.read_bytes()
+    where = imported.parent
+    if where.is_relative_to(REPO):
+        where = where.relative_to(REPO)
+    return (f"walk generator of src/ at {done.stdout.strip() or 'unknown'}"
+            f"{' (modified)' if dirty else ''}, stabilizer of {where} built {when}"
+            f"{'' if same else ' (not the one of src/)'}")
 
 
 if __name__ == "__main__":
