@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from dataclasses import replace
 from functools import cache
 from pathlib import Path
 
@@ -186,7 +185,7 @@ def test_target_jump_is_rate_limited() -> None:
     stab = make()
     t0 = walk.target(0.0)
     first = stab.update(t0)
-    far = replace(t0, stamp=DT, com=t0.com + np.array([0.0, 0.0, -0.2]))
+    far = t0._replace(stamp=DT, com=t0.com + np.array([0.0, 0.0, -0.2]))
     out = stab.update(far)
     assert np.all(np.abs(out.q - first.q) <= stab.robot.full.velocityLimit[6:] * DT + 1e-12)
     assert out.diagnostics["velocity_limited"]
@@ -441,7 +440,7 @@ def test_measured_zmp_from_foot_wrenches() -> None:
     # CoP 2 cm ahead of the left sole origin, 1 cm behind the right one: torque = r x f
     stab.set_wrench(Side.LEFT, DT, "left_sole_link", f, np.cross([0.02, 0.0, 0.0], f))
     stab.set_wrench(Side.RIGHT, DT, "right_sole_link", f, np.cross([-0.01, 0.0, 0.0], f))
-    out = stab.update(replace(t, stamp=DT))
+    out = stab.update(t._replace(stamp=DT))
     r = stab.robot
     data = r.full.createData()
     pin.framesForwardKinematics(r.full, data, full_q(first))  # the ZMP uses the last output FK

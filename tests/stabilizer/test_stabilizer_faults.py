@@ -11,7 +11,6 @@ from __future__ import annotations
 import itertools
 import sys
 from collections.abc import Iterable
-from dataclasses import replace
 
 import numpy as np
 import pinocchio as pin
@@ -51,7 +50,7 @@ class Pattern:
         self.start = start
 
     def target(self, t: float) -> Target:
-        return replace(Target.of_sample(self.gen.sample(t - self.start)), stamp=t)
+        return Target.of_sample(self.gen.sample(t - self.start))._replace(stamp=t)
 
 
 def stamps(t0: float, t1: float, skip: Iterable[tuple[float, float]] = ()) -> list[float]:
@@ -263,7 +262,7 @@ def test_a_finite_but_absurd_target_does_not_poison_the_walk(field: str) -> None
     pattern = Pattern()
     outputs = run(stab, pattern, stamps(0.0, 1.0))
     good = pattern.target(1.0)
-    far = stab.update(replace(good, **{field: getattr(good, field) + np.array([1e300, 0, 0])}))
+    far = stab.update(good._replace(**{field: getattr(good, field) + np.array([1e300, 0, 0])}))
     assert np.isfinite(far.q).all() and np.isfinite(far.tau).all()
     outputs.append((1.0, far))
     outputs += run(stab, pattern, stamps(1.005, 2.0))

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import dataclasses
 import math
 
 import numpy as np
@@ -31,7 +30,7 @@ def test_the_table_is_the_message() -> None:
 
 
 def test_target_holds_the_vector_fields_in_message_order() -> None:
-    names = [f.name for f in dataclasses.fields(Target)]
+    names = list(Target._fields)
     assert names == ["stamp", "support", *VECTOR_FIELDS]
 
 

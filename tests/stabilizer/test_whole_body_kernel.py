@@ -66,10 +66,7 @@ def test_compiled_whole_body_tick_equals_its_plain_definition() -> None:
     worst = 0.0
     for k in range(round(4.0 / DT)):
         stamp = k * DT + (0.5 if k >= 500 else 0.0)  # a gap of 0.5 s: resume by the blend
-        target = walk.target(k * DT)
-        target = type(target)(stamp, *(getattr(target, f) for f in (
-            "support", "com", "com_velocity", "com_acceleration", "zmp", "left_foot",
-            "right_foot", "base_orientation")))
+        target = walk.target(k * DT)._replace(stamp=stamp)
         if k != 500:  # the first target after the gap comes first: sensors then are not ahead
             for stab in (compiled, plain):
                 _sensors(stab, stamp, target.support, k)

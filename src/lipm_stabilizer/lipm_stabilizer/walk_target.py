@@ -12,8 +12,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -69,17 +68,15 @@ _QUATERNIONS = tuple(
     if _KINDS[name] in ("geometry_msgs/Quaternion", "geometry_msgs/Pose")
 )
 _COM_Z, _ZMP_Z = SPANS["com"].start + 2, SPANS["zmp"].start + 2
-_POSES = tuple((name, slice(s.start, s.start + 3), slice(s.start + 3, s.stop))
-               for name, s in SPANS.items() if _KINDS[name] == "geometry_msgs/Pose")
-_VECTORS = tuple((name, s) for name, s in SPANS.items() if _KINDS[name] != "geometry_msgs/Pose")
 
 
 def unit_quaternion(values: Sequence[float], name: str) -> list[float]:
     """``values`` (x, y, z, w) normalised; ``ValueError`` if their norm is not 1 within 0.1."""
-    norm = math.sqrt(sum(q * q for q in values))
+    x, y, z, w = values
+    norm = math.sqrt(x * x + y * y + z * z + w * w)
     if abs(norm - 1.0) > 0.1:
         raise ValueError(f"{name} must be a unit quaternion x, y, z, w (norm {norm:.3g})")
-    return [q / norm for q in values]
+    return [x / norm, y / norm, z / norm, w / norm]
 
 
 def _message_values(kind: str, field: Any) -> list[float]:
@@ -100,8 +97,16 @@ def _sample_values(field: Any) -> list[float]:
     return [*field]
 
 
-@dataclass(frozen=True)
-class Target:
+_SUPPORTS = {int(s): s for s in Support}
+_COM, _COM_VELOCITY, _COM_ACCELERATION, _ZMP = (
+    SPANS[n] for n in ("com", "com_velocity", "com_acceleration", "zmp"))
+(_LEFT, _LEFT_Q), (_RIGHT, _RIGHT_Q) = (
+    (slice(SPANS[n].start, SPANS[n].start + 3), slice(SPANS[n].start + 3, SPANS[n].stop))
+    for n in ("left_foot", "right_foot"))
+_BASE = SPANS["base_orientation"]
+
+
+class Target(NamedTuple):
     """One walk-target sample, validated; made by ``of_values`` (``of_message``,
     ``of_sample``)."""
 
@@ -125,8 +130,8 @@ class Target:
         if not math.isfinite(stamp):
             raise ValueError(f"stamp must be finite (got {stamp})")
         try:
-            phase = Support(support)
-        except ValueError:
+            phase = _SUPPORTS[support]
+        except (KeyError, TypeError):
             raise ValueError(f"support must be 0, 1 or 2 (got {support!r})") from None
         x = list(values)
         if len(x) != SIZE:
@@ -139,9 +144,8 @@ class Target:
         if x[_COM_Z] - x[_ZMP_Z] < 0.05:
             raise ValueError("com must be at least 5 cm above the zmp")
         a = np.array(x)
-        fields: dict[str, Any] = {name: a[s] for name, s in _VECTORS}
-        fields.update((name, (a[p], a[q])) for name, p, q in _POSES)
-        return cls(float(stamp), phase, **fields)
+        return cls(float(stamp), phase, a[_COM], a[_COM_VELOCITY], a[_COM_ACCELERATION],
+                   a[_ZMP], (a[_LEFT], a[_LEFT_Q]), (a[_RIGHT], a[_RIGHT_Q]), a[_BASE])
 
     @classmethod
     def of_message(cls, stamp: float, msg: Any) -> Target:
