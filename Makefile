@@ -27,7 +27,7 @@ lint: setup
 	@$(IN_ENV) ruff check src tests bench scripts && mypy
 
 # Every bench/bench_*.py, each printing its table, then a compact summary. The node benches
-# measure for BENCH_SECONDS (default 60 s walk_generator, 30 s stabilizer): BENCH_SECONDS=10
+# measure for BENCH_SECONDS (default 60 s each): BENCH_SECONDS=10
 # make bench is a quick pass.
 bench: setup
 	@$(IN_ENV) python bench/run_benches.py

@@ -1,6 +1,7 @@
 """stabilizer node: end-to-end latency from walk_target to joint_states, one for one.
 
-Run: python bench/bench_stabilizer_node.py [seconds]   (default 30, or BENCH_SECONDS)
+Run: python bench/bench_stabilizer_node.py [seconds] [--runs N]   (default 60 s, or
+BENCH_SECONDS; N runs one after the other, each with a node of its own, default 1)
 
 Starts the installed ``stabilizer`` (its config file) in a ROS domain of its own. A separate
 publisher process (``_ros_probe.py publish-targets``) sends WalkTargets of a continuous walk
@@ -117,8 +118,8 @@ def report(r: dict) -> None:
               f"{c['p99_worst_window']:.1f})  max {c['max']:.1f} us")
 
 
-def main() -> int:
-    seconds = float(sys.argv[1]) if len(sys.argv) > 1 else bench_seconds(30.0)
+def run(seconds: float) -> dict | None:
+    """One run: a fresh node and probes; the analysis, or None when a probe wrote nothing."""
     log_dir = Path(tempfile.mkdtemp(prefix="bench_stabilizer_node_"))
     sent_path, recv_path = log_dir / "sent.json", log_dir / "joint_states.json"
     nodes = NodeProcesses(env=ENV, log_dir=log_dir)
@@ -141,20 +142,46 @@ def main() -> int:
     time.sleep(0.1)
     if not (sent_path.exists() and recv_path.exists()):
         print(f"a probe wrote nothing; logs in {log_dir}", file=sys.stderr)
-        return 1
-    result = analyse(json.loads(sent_path.read_text()), json.loads(recv_path.read_text()))
-    report(result)
-    lat = result["latency_ms"]
+        return None
+    return analyse(json.loads(sent_path.read_text()), json.loads(recv_path.read_text()))
+
+
+def main() -> int:
+    args = sys.argv[1:]
+    runs = 1
+    if "--runs" in args:
+        at = args.index("--runs")
+        runs = int(args[at + 1])
+        del args[at : at + 2]
+    seconds = float(args[0]) if args else bench_seconds(60.0)
+    results = []
+    for k in range(runs):
+        if runs > 1:
+            print(f"== run {k + 1} of {runs}", flush=True)
+        result = run(seconds)
+        if result is None:
+            return 1
+        report(result)
+        results.append(result)
+    reader = [r["delivered_ms"]["p99"] for r in results]
+    callback = [r["latency_ms"]["p99"] for r in results]
+    if runs > 1:
+        print(f"p99 to the probe's DDS reader, per run [ms]: "
+              f"{', '.join(f'{v:.2f}' for v in reader)}")
+        print(f"p99 to the probe's callback, per run [ms]:   "
+              f"{', '.join(f'{v:.2f}' for v in callback)}")
+    last = results[-1]
+    lat = last["latency_ms"]
     items = {
         "latency p50": f"{lat['p50']:.2f} ms",
-        "latency p99": f"{lat['p99']:.2f} ms",
-        "latency to DDS reader p99": f"{result['delivered_ms']['p99']:.2f} ms",
+        "latency p99": ", ".join(f"{v:.2f}" for v in callback) + " ms",
+        "latency to DDS reader p99": ", ".join(f"{v:.2f}" for v in reader) + " ms",
         "latency max": f"{lat['max']:.2f} ms",
-        "missing": str(result["missing"]),
+        "missing": ", ".join(str(r["missing"]) for r in results),
     }
-    if "compute_us" in result:
-        items["compute p99"] = f"{result['compute_us']['p99']:.0f} us"
-    emit_summary(f"stabilizer node ({result['seconds']:.0f} s)", items)
+    if "compute_us" in last:
+        items["compute p99"] = f"{last['compute_us']['p99']:.0f} us"
+    emit_summary(f"stabilizer node ({last['seconds']:.0f} s)", items)
     return 0
 
 

@@ -4,7 +4,7 @@ Run: python bench/run_benches.py [name-substring ...]   e.g. ``python bench/run_
 
 Each benchmark runs as its own process; its output is shown as it comes, except its last line
 ``BENCH_SUMMARY {json}``, which goes into the compact summary printed at the end. Node
-benchmarks measure for ``BENCH_SECONDS`` (defaults 60 s walk_generator, 30 s stabilizer);
+benchmarks measure for ``BENCH_SECONDS`` (default 60 s each);
 ``BENCH_SECONDS=10 make bench`` is a quick pass. A failing benchmark is reported and the others
 still run; the exit code is then 1. Figures depend on the machine and its load.
 """

@@ -20,7 +20,8 @@ set -euo pipefail
 
 REPO=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 WORK="$REPO/build/pinocchio-check"
-KERNEL_TESTS=(tests/stabilizer/test_stabilizer_core.py tests/stabilizer/test_stabilizer_faults.py)
+KERNEL_TESTS=(tests/stabilizer/test_stabilizer_core.py tests/stabilizer/test_stabilizer_faults.py
+              tests/stabilizer/test_whole_body_kernel.py)
 # What the check's venv holds, at the versions of its constraints.
 PACKAGES=(pin cmeel-eigen cmeel-urdfdom-headers example-robot-data numpy scipy pyyaml pytest
           hypothesis ros-jazzy-ament-cmake ros-jazzy-ament-cmake-python ros-jazzy-ament-package

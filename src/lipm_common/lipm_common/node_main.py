@@ -19,6 +19,7 @@ of ``_SPIN_SLICE`` until the context shuts down.
 
 from __future__ import annotations
 
+import gc
 import signal
 import sys
 from collections.abc import Callable
@@ -79,6 +80,10 @@ def run(make_node: Callable[[], Node], name: str, *, events_executor: bool = Fal
     try:
         node = make_node()
         executor.add_node(node)
+        # What start-up made (modules, robot models, messages) lives as long as the process:
+        # out of the collector's reach, a full collection walks only what was made since, not
+        # a pause of milliseconds in whichever callback triggers it.
+        gc.freeze()
         if events is None:
             executor.spin()
         else:
