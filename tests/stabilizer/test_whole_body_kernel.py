@@ -12,7 +12,7 @@ from stabilizer_walks import DT, GRAVITY, SyntheticWalk, paper_like_steps
 
 from lipm_common.sides import Side, Support
 from lipm_stabilizer.params import StabilizerParams
-from lipm_stabilizer.stabilizer import Output, Stabilizer
+from lipm_stabilizer.stabilizer import Output, Stabilizer, WholeBody
 
 pytestmark = pytest.mark.unit
 
@@ -80,3 +80,29 @@ def test_compiled_whole_body_tick_equals_its_plain_definition() -> None:
         seen["double"] |= target.support == Support.DOUBLE
     assert all(seen.values()), seen
     assert worst <= TOLERANCE, worst
+
+
+def _kernel_arguments(stab: Stabilizer) -> list[object]:
+    """A standing tick's arguments to ``WholeBodyTick.tick`` after one update."""
+    target = SyntheticWalk([]).target(0.0)
+    stab.update(target)
+    return [target.left_foot[0], target.left_foot[1], target.right_foot[0], target.right_foot[1],
+            target.zmp, np.zeros(2), 1.0, 1.0, target.com, target.base_orientation,
+            target.com_acceleration, int(target.support), DT, stab._q_prev, None, DT]
+
+
+def test_the_kernel_flags_what_is_not_finite_and_refuses_what_does_not_fit() -> None:
+    stab = Stabilizer(StabilizerParams.from_values({}))
+    args = _kernel_arguments(stab)
+    assert WholeBody(*stab._whole_body_kernel.tick(*args)).finite
+    nan_acceleration = list(args)
+    nan_acceleration[10] = np.array([0.0, np.nan, 0.0])  # torques of a NaN CoM acceleration
+    body = WholeBody(*stab._whole_body_kernel.tick(*nan_acceleration))
+    plain = stab._whole_body_plain(*nan_acceleration)  # type: ignore[arg-type]
+    assert not body.finite and not plain.finite
+    for index, value, words in ((11, 7, "support"), (13, np.zeros(5), "q_prev"),
+                                (14, np.zeros(5), "v_prev")):
+        wrong = list(args)
+        wrong[index] = value
+        with pytest.raises(ValueError, match=words):
+            stab._whole_body_kernel.tick(*wrong)

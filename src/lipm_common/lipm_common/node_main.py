@@ -82,7 +82,8 @@ def run(make_node: Callable[[], Node], name: str, *, events_executor: bool = Fal
         executor.add_node(node)
         # What start-up made (modules, robot models, messages) lives as long as the process:
         # out of the collector's reach, a full collection walks only what was made since, not
-        # a pause of milliseconds in whichever callback triggers it.
+        # a pause of milliseconds in whichever callback triggers it. Start-up's garbage first.
+        gc.collect()
         gc.freeze()
         if events is None:
             executor.spin()

@@ -1,7 +1,7 @@
 // The Pinocchio part of the feed-forward torques (lipm_stabilizer/feedforward.py explains the
 // method): tau = RNEA(q, v, a) - sum_i J_i' w_i, with the contact wrenches w_i corrected so that
-// the six floating-base rows vanish. The split of the planned wrench between the feet is done
-// on the Python side, between kinematics() and torques().
+// the six floating-base rows vanish. The split of the planned wrench between the feet comes
+// between kinematics() and torques() (whole_body_tick.cpp; feedforward.py defines it).
 #pragma once
 
 #include <pinocchio/algorithm/frames.hpp>

@@ -58,6 +58,16 @@ class WholeBodyTick {
                  const Vector3d &com, const Vector4d &base_quaternion,
                  const Vector3d &com_acceleration, int support, double dt, bp::object q_prev,
                  bp::object v_prev, double dt_prev) {
+    if (support < 0 || support > 2)  // lipm_common.sides.Support: DOUBLE, LEFT, RIGHT
+      throw std::invalid_argument("WholeBodyTick.tick: support must be 0, 1 or 2");
+    const long nv = reduced_.nv;
+    const bool has_previous = !q_prev.is_none(), has_v_before = !v_prev.is_none();
+    const VectorXd previous = has_previous ? bp::extract<VectorXd>(q_prev)() : VectorXd();
+    const VectorXd v_before = has_v_before ? bp::extract<VectorXd>(v_prev)() : VectorXd();
+    if (has_previous && previous.size() != reduced_.nq)
+      throw std::invalid_argument("WholeBodyTick.tick: q_prev is not a configuration");
+    if (has_v_before && v_before.size() != nv)
+      throw std::invalid_argument("WholeBodyTick.tick: v_prev is not a velocity");
     // sole targets, each rotated about the ZMP by its share of the inclination correction
     const Vector3d positions[2] = {left_position, right_position};
     const Vector4d quaternions[2] = {left_quaternion, right_quaternion};
@@ -79,15 +89,10 @@ class WholeBodyTick {
     const std::chrono::duration<double> ik_time = std::chrono::steady_clock::now() - ik_start;
 
     // joint rates: backward differences of the published postures
-    const long nv = reduced_.nv;
     VectorXd v = VectorXd::Zero(nv), a = VectorXd::Zero(nv);
-    if (!q_prev.is_none()) {
-      const VectorXd previous = bp::extract<VectorXd>(q_prev);
+    if (has_previous) {
       v = pinocchio::difference(reduced_, previous, ik.q) / dt;
-      if (!v_prev.is_none()) {
-        const VectorXd v_before = bp::extract<VectorXd>(v_prev);
-        a = (v - v_before) / (0.5 * (dt + dt_prev));
-      }
+      if (has_v_before) a = (v - v_before) / (0.5 * (dt + dt_prev));
     }
     // the whole body: other joints at the reference posture, at rest
     VectorXd q_full = q_ref_, v_full = VectorXd::Zero(full_.nv), a_full = v_full;
@@ -100,7 +105,7 @@ class WholeBodyTick {
     // feed-forward: the plan's total contact force at the ZMP, split by load share
     const Vector3d force = mass_ * (com_acceleration - gravity_);
     const auto [left, right] = ff_.kinematics(q_full);
-    double share[2] = {1.0, 0.0};
+    double share[2] = {1.0, 0.0};  // single support on the left
     if (support == 2) {
       share[0] = 0.0, share[1] = 1.0;
     } else if (support == 0) {

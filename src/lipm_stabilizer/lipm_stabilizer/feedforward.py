@@ -18,8 +18,10 @@ one the base rows determine; in double support the correction is shared by load 
 least-norm correction weighted by each foot's share), so the torques realise the planned
 motion of every body.
 
-The share and split of the wrench are here; the Pinocchio part (RNEA, the Jacobians, the
-base-row correction) runs compiled (``cpp/feed_forward.cpp``).
+The share and split of the wrench are defined here, the Pinocchio part (RNEA, the Jacobians,
+the base-row correction) runs compiled (``cpp/feed_forward.hpp``); a tick does all of it in
+the stabilizer's compiled ``WholeBodyTick`` (``cpp/whole_body_tick.cpp``), ``compute`` is the
+plain definition it replaces.
 """
 
 from __future__ import annotations

@@ -8,7 +8,7 @@ closest posture (feet first), flagged. Each step is box-constrained (clamp and r
 URDF position limits and by the per-tick motion bound (URDF velocity limit x dt for joints,
 configured limits for the base) around the previous tick's output.
 
-The solver runs compiled (``cpp/whole_body_ik.cpp``, on Pinocchio's C++ API): written with
+The solver runs compiled (``cpp/whole_body_ik.hpp``, on Pinocchio's C++ API): written with
 Pinocchio's Python calls, interpreter overhead was most of its cost.
 """
 

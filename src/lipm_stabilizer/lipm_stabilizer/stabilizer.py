@@ -2,10 +2,12 @@
 
 ``Stabilizer.update`` takes one walk-target sample and returns the whole-body joint command, in
 stages: what the sensors say (``_sense``); the two feedback laws (body inclination, ZMP);
-push recovery by stepping, which moves the plan under the robot (``_adjusted_plan``); the sole
-targets, tilted by the inclination correction where they are in contact (``_ramp_contacts``,
-``_foot_targets``) and the CoM target shifted by the ZMP feedback; the IK; the joint rates
-(``_rates``); the feed-forward torques; what the node reports (``_diagnostics``).
+push recovery by stepping, which moves the plan under the robot (``_adjusted_plan``); each
+sole's share of the inclination correction (``_ramp_contacts``) and the CoM target shifted by
+the ZMP feedback; then the whole-body part in one compiled call (``_whole_body_plain`` defines
+it: the sole targets tilted by the correction where they are in contact, the IK, the joint
+rates, the feed-forward torques); what the node reports (``Diagnostics``, put into words when
+read).
 
 Sensor data (``set_imu``, ``set_wrench``) is optional: without it, or when it is older than
 ``sensor_timeout`` at the target's stamp, the feedback states relax to zero and the output is
