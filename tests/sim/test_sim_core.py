@@ -16,6 +16,7 @@ from lipm_sim.closed_loop import build_loop
 from lipm_sim.experiments import simulate, straight_walk
 from lipm_sim.params import SPECS, SimParams
 from lipm_sim.robot import make_simulation
+from lipm_sim.sensors import cross
 from lipm_sim.servo import JointCommand, JointServo
 from lipm_stabilizer.params import StabilizerParams
 from lipm_stabilizer.stabilizer import Stabilizer
@@ -116,6 +117,31 @@ def test_servo_blends_from_the_held_posture_when_commands_start() -> None:
     assert np.allclose(servo.targets(2.0)[0], 0.0)
     assert np.allclose(servo.targets(2.5)[0], 0.5)
     assert np.allclose(servo.targets(3.0)[0], 1.0)
+
+
+def test_servo_torque_is_the_servo_law_of_its_targets_bit_for_bit() -> None:
+    """The per-step path (buffers, written into the simulator's ctrl) computes what the law
+    says, in every phase: blend, interpolation, extrapolation, hold."""
+    rng = np.random.default_rng(7)
+    n = 6
+    servo = JointServo(rng.uniform(0, 3000, n), rng.uniform(0, 100, n), np.full(n, 40.0),
+                       0.01, 0.05)
+    servo.hold(rng.normal(size=n))
+    out = np.zeros(n)
+    for k in range(200):
+        t = 0.001 * k
+        if k % 5 == 0 and k < 150:
+            servo.command(JointCommand(t + 0.003, *(rng.normal(size=n) for _ in range(3))))
+        q, v = rng.normal(size=n), rng.normal(size=n)
+        q_d, v_d, tau_ff = servo.targets(t)
+        law = np.clip(servo.kp * (q_d - q) + servo.kd * (v_d - v) + tau_ff, -40.0, 40.0)
+        assert np.array_equal(servo.torque(t, q, v, out=out), law) and np.array_equal(out, law)
+        assert np.array_equal(servo.torque(t, q, v), law)
+
+
+def test_cross_is_numpys() -> None:
+    a, b = np.random.default_rng(3).normal(size=(2, 3)) * 1e3
+    assert np.array_equal(cross(a, b), np.cross(a, b))
 
 
 def test_params_file_matches_specs_and_bad_values_are_refused() -> None:

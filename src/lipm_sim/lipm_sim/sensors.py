@@ -27,6 +27,15 @@ def xyzw(wxyz: np.ndarray) -> np.ndarray:
     return np.array([wxyz[1], wxyz[2], wxyz[3], wxyz[0]])
 
 
+_NEXT, _AFTER = np.array([1, 2, 0]), np.array([2, 0, 1])
+
+
+def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a x b of two 3-vectors, computed as ``np.cross`` computes it (a1 b2 - a2 b1, ...: the
+    same values) at a tenth of its overhead."""
+    return a[_NEXT] * b[_AFTER] - a[_AFTER] * b[_NEXT]
+
+
 @dataclass(frozen=True)
 class ImuReading:
     orientation: np.ndarray  # x, y, z, w: IMU frame in the world
@@ -72,41 +81,45 @@ def read_foot_wrench(sm: SimModel, d: mujoco.MjData, side: Side) -> FootWrench:
     weight = m.body_subtreemass[foot.body] * m.opt.gravity
     lever = d.subtree_com[foot.body] - site_pos
     force = -site_rot @ s[foot.force_adr : foot.force_adr + 3] - weight
-    torque = -site_rot @ s[foot.torque_adr : foot.torque_adr + 3] - np.cross(lever, weight)
+    torque = -site_rot @ s[foot.torque_adr : foot.torque_adr + 3] - cross(lever, weight)
     sole_rot = d.xmat[foot.sole].reshape(3, 3)
-    torque += np.cross(site_pos - d.xpos[foot.sole], force)  # about the sole origin
+    torque += cross(site_pos - d.xpos[foot.sole], force)  # about the sole origin
     return FootWrench(force=sole_rot.T @ force, torque=sole_rot.T @ torque)
 
 
 def _contacts(sm: SimModel, d: mujoco.MjData) -> dict[Side, list[tuple[np.ndarray, np.ndarray]]]:
     """(point, force of the floor on the foot, world) of every floor contact, per foot."""
-    m = sm.model
+    m, floor = sm.model, sm.floor_geom
     owner = {g: side for side in SIDES for g in sm.feet[side].geoms}
     out: dict[Side, list[tuple[np.ndarray, np.ndarray]]] = {side: [] for side in SIDES}
+    if not d.ncon:
+        return out
+    contact = d.contact  # the arrays of all contacts at once: no object per contact
+    frames, points = contact.frame, contact.pos
     local = np.zeros(6)
-    for i in range(d.ncon):
-        c = d.contact[i]
-        pair = (int(c.geom1), int(c.geom2))
-        if sm.floor_geom not in pair:
+    for i, (geom1, geom2) in enumerate(contact.geom.tolist()):
+        if floor not in (geom1, geom2):
             continue
-        foot_geom = pair[1] if pair[0] == sm.floor_geom else pair[0]
-        side = owner.get(foot_geom)
+        side = owner.get(geom2 if geom1 == floor else geom1)
         if side is None:
             continue
         mujoco.mj_contactForce(m, d, i, local)
-        frame = c.frame.reshape(3, 3)  # rows: normal (geom1 -> geom2), tangents
+        frame = frames[i].reshape(3, 3)  # rows: normal (geom1 -> geom2), tangents
         force = frame.T @ local[:3]  # on geom2 from geom1
-        if pair[0] != sm.floor_geom:
+        if geom1 != floor:
             force = -force
-        out[side].append((c.pos.copy(), force))
+        out[side].append((points[i].copy(), force))
     return out
 
 
 def _cop(points: list[tuple[np.ndarray, np.ndarray]], normal: np.ndarray) -> np.ndarray | None:
-    weights = np.array([max(float(f @ normal), 0.0) for _, f in points])
-    if not points or weights.sum() <= 0.0:
+    if not points:
         return None
-    return weights @ np.array([p for p, _ in points]) / weights.sum()
+    weights = np.maximum(np.array([f for _, f in points]) @ normal, 0.0)
+    total = weights.sum()
+    if total <= 0.0:
+        return None
+    return weights @ np.array([p for p, _ in points]) / total
 
 
 def ground_truth(sm: SimModel, d: mujoco.MjData) -> GroundTruth:

@@ -45,16 +45,23 @@ class JointServo:
         self._limit = np.asarray(effort_limit, float)
         self._max_extrapolation = max_extrapolation
         self._blend_time = blend_time
+        self._low = -self._limit
         zero = np.zeros_like(self._limit)
         self._held: Targets = (zero, zero, zero)
         self._blend_start = -np.inf
         self._prev: JointCommand | None = None
         self._last: JointCommand | None = None
+        self._delta: Targets | None = None  # last - prev of (q, v, tau): the interpolation's
+        self._hold_q = zero  # position target once the extrapolation has ended
+        # buffers of ``torque``, which runs every physics step
+        self._out: Targets = (zero.copy(), zero.copy(), zero.copy())
+        self._position, self._velocity = zero.copy(), zero.copy()
 
     def hold(self, q: np.ndarray) -> None:
         """Hold posture ``q`` (no feed-forward) until commands arrive; forget any stream."""
         self._held = (np.asarray(q, float).copy(), np.zeros_like(q), np.zeros_like(q))
         self._prev = self._last = None
+        self._delta = None
         self._blend_start = -np.inf
 
     def command(self, cmd: JointCommand) -> None:
@@ -64,13 +71,20 @@ class JointServo:
         if last is not None and cmd.stamp < last.stamp:
             return
         if last is not None and cmd.stamp == last.stamp:
-            self._last = cmd
+            self._take(self._prev, cmd)
             return
         if last is None or cmd.stamp - last.stamp > self._max_extrapolation:
             self._held = self.targets(cmd.stamp)
             self._blend_start = cmd.stamp
             last = None
-        self._prev, self._last = last, cmd
+        self._take(last, cmd)
+
+    def _take(self, prev: JointCommand | None, last: JointCommand) -> None:
+        """The stream's last two commands, and what every step's targets need of them."""
+        self._prev, self._last = prev, last
+        self._delta = None if prev is None else (
+            last.q - prev.q, last.v - prev.v, last.tau - prev.tau)
+        self._hold_q = last.q + self._max_extrapolation * last.v
 
     def targets(self, t: float) -> Targets:
         """(q_d, v_d, tau_ff) at time ``t``."""
@@ -85,23 +99,51 @@ class JointServo:
         (q0, v0, tau0), (q1, v1, tau1) = self._held, stream
         return q0 + w * (q1 - q0), v0 + w * (v1 - v0), tau0 + w * (tau1 - tau0)
 
-    def _stream(self, t: float) -> Targets:
+    def _stream(self, t: float, out: Targets | None = None) -> Targets:
+        """The stream's targets at ``t``; those computed go into ``out`` if given (the
+        others are the newest command's own arrays: not to be written to)."""
         last, prev = self._last, self._prev
         assert last is not None
         if prev is not None and t < last.stamp:
-            u = float(np.clip((t - prev.stamp) / (last.stamp - prev.stamp), 0.0, 1.0))
-            return (
-                prev.q + u * (last.q - prev.q),
-                prev.v + u * (last.v - prev.v),
-                prev.tau + u * (last.tau - prev.tau),
-            )
+            assert self._delta is not None
+            u = min(max((t - prev.stamp) / (last.stamp - prev.stamp), 0.0), 1.0)
+            dq, dv, dtau = self._delta
+            if out is None:
+                return prev.q + u * dq, prev.v + u * dv, prev.tau + u * dtau
+            for a, d, o in zip((prev.q, prev.v, prev.tau), self._delta, out, strict=True):
+                np.multiply(d, u, out=o)
+                o += a
+            return out
         ahead = max(t - last.stamp, 0.0)
         if ahead > self._max_extrapolation:
-            return last.q + self._max_extrapolation * last.v, np.zeros_like(last.v), last.tau
-        return last.q + ahead * last.v, last.v, last.tau
+            zero = np.zeros_like(last.v) if out is None else _zero(out[1])
+            return self._hold_q, zero, last.tau
+        if out is None:
+            return last.q + ahead * last.v, last.v, last.tau
+        q_d = np.multiply(last.v, ahead, out=out[0])
+        q_d += last.q
+        return q_d, last.v, last.tau
 
-    def torque(self, t: float, q: np.ndarray, v: np.ndarray) -> np.ndarray:
-        """Joint torques for the measured (q, v) at ``t``."""
-        q_d, v_d, tau_ff = self.targets(t)
-        tau = self.kp * (q_d - q) + self.kd * (v_d - v) + tau_ff
-        return np.clip(tau, -self._limit, self._limit)
+    def torque(
+        self, t: float, q: np.ndarray, v: np.ndarray, out: np.ndarray | None = None
+    ) -> np.ndarray:
+        """Joint torques for the measured (q, v) at ``t`` (into ``out`` if given)."""
+        w = (t - self._blend_start) / self._blend_time if self._blend_time > 0.0 else 1.0
+        if self._last is None or w < 1.0:
+            q_d, v_d, tau_ff = self.targets(t)
+        else:  # the stream alone (no blend): the same arithmetic, without new arrays
+            q_d, v_d, tau_ff = self._stream(t, self._out)
+        position, velocity = self._position, self._velocity
+        np.subtract(q_d, q, out=position)
+        position *= self.kp
+        np.subtract(v_d, v, out=velocity)
+        velocity *= self.kd
+        position += velocity
+        position += tau_ff
+        np.maximum(position, self._low, out=position)
+        return np.minimum(position, self._limit, out=out)
+
+
+def _zero(a: np.ndarray) -> np.ndarray:
+    a.fill(0.0)
+    return a

@@ -38,6 +38,9 @@ class Simulation:
         self.fall_height = fall_height
         self._pushes: list[Push] = []
         self._index = {name: i for i, name in enumerate(sm.joint_names)}
+        # indices of the actuated joints' positions and velocities (slices where consecutive:
+        # views of the data instead of copies)
+        self._q, self._v = _indices(sm.qpos_adr), _indices(sm.dof_adr)
 
     @property
     def time(self) -> float:
@@ -81,13 +84,18 @@ class Simulation:
         d, sm = self.data, self.sm
         m = sm.model
         root = sm.root_body
-        while d.time + 0.5 * m.opt.timestep < t:
-            d.ctrl[:] = self.servo.torque(d.time, d.qpos[sm.qpos_adr], d.qvel[sm.dof_adr])
-            d.xfrc_applied[root, :3] = sum(
-                (p.force for p in self._pushes if p.start <= d.time < p.start + p.duration),
-                np.zeros(3),
-            )
-            mujoco.mj_step(m, d)
+        half_step = 0.5 * m.opt.timestep
+        ctrl, qpos, qvel = d.ctrl, d.qpos, d.qvel  # arrays on the data's own memory
+        q, v = self._q, self._v
+        torque, step = self.servo.torque, mujoco.mj_step
+        while d.time + half_step < t:
+            torque(d.time, qpos[q], qvel[v], out=ctrl)
+            if self._pushes:  # without any, the applied force stays the zero of mj_resetData
+                d.xfrc_applied[root, :3] = sum(
+                    (p.force for p in self._pushes if p.start <= d.time < p.start + p.duration),
+                    np.zeros(3),
+                )
+            step(m, d)
 
     def imu(self) -> ImuReading:
         return read_imu(self.sm, self.data)
@@ -106,3 +114,11 @@ class Simulation:
 
     def fallen(self) -> bool:
         return self.base_height() < self.fall_height
+
+
+def _indices(address: np.ndarray) -> slice | np.ndarray:
+    """``address`` as an index: a slice when its entries run on consecutively."""
+    start = int(address[0]) if address.size else 0
+    if np.array_equal(address, np.arange(start, start + address.size)):
+        return slice(start, start + address.size)
+    return address
