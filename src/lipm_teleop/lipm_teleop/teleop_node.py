@@ -130,4 +130,4 @@ class TeleopNode(Node):
 
 
 def main() -> None:
-    raise SystemExit(run(TeleopNode, NODE_NAME))
+    raise SystemExit(run(TeleopNode, NODE_NAME, events_executor=True))

@@ -299,4 +299,4 @@ class VirtualGamepadNode(Node):
 
 
 def main() -> None:
-    raise SystemExit(run(VirtualGamepadNode, NODE_NAME))
+    raise SystemExit(run(VirtualGamepadNode, NODE_NAME, events_executor=True))
