@@ -62,7 +62,7 @@ class GroundTruth:
     base_orientation: np.ndarray  # x, y, z, w
     com: np.ndarray
     zmp: np.ndarray | None  # contact centre of pressure of both feet (None: no contact)
-    feet: dict[Side, FootContact]
+    feet: dict[Side, FootContact]  # empty if not asked for
 
 
 def read_imu(sm: SimModel, d: mujoco.MjData) -> ImuReading:
@@ -122,12 +122,13 @@ def _cop(points: list[tuple[np.ndarray, np.ndarray]], normal: np.ndarray) -> np.
     return weights @ np.array([p for p, _ in points]) / total
 
 
-def ground_truth(sm: SimModel, d: mujoco.MjData) -> GroundTruth:
+def ground_truth(sm: SimModel, d: mujoco.MjData, feet: bool = True) -> GroundTruth:
+    """The ground truth; ``feet=False`` leaves out the per-foot contacts (``feet`` empty)."""
     contacts = _contacts(sm, d)
-    feet = {}
-    for side in SIDES:
+    per_foot = {}
+    for side in SIDES if feet else ():
         pts, sole = contacts[side], sm.feet[side].sole
-        feet[side] = FootContact(
+        per_foot[side] = FootContact(
             force=sum((f for _, f in pts), np.zeros(3)),
             sole_position=d.xpos[sole].copy(),
             sole_rotation=d.xmat[sole].reshape(3, 3).copy(),
@@ -138,5 +139,5 @@ def ground_truth(sm: SimModel, d: mujoco.MjData) -> GroundTruth:
         base_orientation=xyzw(d.xquat[root]),
         com=d.subtree_com[root].copy(),
         zmp=_cop(contacts[Side.LEFT] + contacts[Side.RIGHT], sm.floor_normal),
-        feet=feet,
+        feet=per_foot,
     )

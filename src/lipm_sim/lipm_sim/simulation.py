@@ -103,8 +103,9 @@ class Simulation:
     def foot_wrench(self, side: Side) -> FootWrench:
         return read_foot_wrench(self.sm, self.data, side)
 
-    def truth(self) -> GroundTruth:
-        return ground_truth(self.sm, self.data)
+    def truth(self, feet: bool = True) -> GroundTruth:
+        """The ground truth (``feet=False``: without the per-foot contacts)."""
+        return ground_truth(self.sm, self.data, feet)
 
     def base_height(self) -> float:
         """Height of the base above the floor plane, along its normal."""

@@ -227,7 +227,7 @@ class SimulatorNode(Node):
         t = sim.time
         imu = sim.imu()
         wrenches = {side: sim.foot_wrench(side) for side in SIDES}
-        truth = sim.truth() if any(
+        truth = sim.truth(feet=False) if any(
             pub.get_subscription_count() for pub in self._truth_publishers) else None
         build = self._raw_outputs if self._raw else self._messages
         for publisher, msg in build(t, sim.joint_state(), imu, wrenches, truth):
