@@ -6,8 +6,10 @@ PYTEST_ARGS ?=
 # make demo SCENARIO=circle (a name in lipm_teleop's config/scenarios) or SCENARIO=path/to.yaml
 SCENARIO ?= paper_experiment
 # make demo SIM=1: the same walk on the MuJoCo simulation (lipm_sim) at RTF x real time. The
-# nodes run on the simulated clock, so the walk does not depend on RTF; half real time leaves
-# the whole graph its 5 ms periods on two cores (RTF=1 needs a faster machine).
+# nodes run on the simulated clock, so the walk does not depend on RTF as long as the graph keeps
+# its 5 ms periods: at real time it takes 1.2-1.8 of two cores (docs/benchmarks.md), so RTF=1
+# walks where nothing else needs them; half real time leaves the graph its periods on two
+# cores shared with other work.
 SIM ?= 0
 RTF ?= 0.5
 
