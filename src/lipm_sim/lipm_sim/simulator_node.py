@@ -173,7 +173,10 @@ class SimulatorNode(Node):
             if cdr.is_plain_little_endian(data):
                 names, *values = self._read_command.read(data)
             else:  # another encoding: through rclpy
-                msg = deserialize_message(data, JointState)
+                try:
+                    msg = deserialize_message(data, JointState)
+                except RuntimeError as err:  # rclpy's RMWError: bytes it cannot read
+                    raise ValueError(f"not a JointState ({len(data)} bytes): {err}") from None
                 names = tuple(msg.name)
                 values = [np.asarray(f, dtype=float) for f in (msg.position, msg.velocity,
                                                                msg.effort)]
