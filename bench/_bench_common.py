@@ -58,12 +58,14 @@ def isolated_ros_env(base: dict[str, str] | None = None) -> dict[str, str]:
     over UDP (``lipm_bringup.dds``: no shared-memory transport, whose port check stalls a
     publish for 333 ms after a process joins).
 
-    Domains 200..229 (tests use 1..101, demos 1..101 too, from their PIDs), picked from the PID.
+    Domains 200..229 (tests use 1..101, demos 1..101 too, from their PIDs), picked from the PID;
+    ``BENCH_ROS_DOMAIN_ID`` names one instead (a machine shared with others who run benches).
     """
     from lipm_bringup.dds import localhost_env
 
     env = dict(os.environ if base is None else base)
-    env.update(localhost_env(200 + os.getpid() % 30))
+    chosen = env.get("BENCH_ROS_DOMAIN_ID", "").strip()
+    env.update(localhost_env(int(chosen) if chosen else 200 + os.getpid() % 30))
     return env
 
 
