@@ -11,8 +11,9 @@ the single support on foot n + 1: the double support runs at constant velocity (
 single support on foot n is zero-input (eq. 16), neither depends on foot n + 1. So foot n + 1 is
 chosen then (eq. 17 in its frame, section 3.3) with the newest command; the swing foot leaves
 for it at the end of that double support (its detour around the support foot, if any, is
-fitted then, on the swing's first sample, not in the touch-down tick). A command therefore
-changes the next foothold that is not yet fixed, at most one step period after it arrives.
+fitted in the touch-down tick too: one tick of a step plans, the lift-off tick only samples). A
+command therefore changes the next foothold that is not yet fixed, at most one step period
+after it arrives.
 
 Stop (walk = false at a touch-down): the next foothold is the capture step, at the capture
 point (from full speed a longer last step), then the other foot closes alongside, then the
@@ -33,6 +34,7 @@ import math
 from collections import deque
 from dataclasses import dataclass
 from functools import partial
+from typing import NamedTuple
 
 import numpy as np
 
@@ -94,11 +96,18 @@ class _Step:
     """T_s of the swing that lands it, when not the walk's (a plan's step period)."""
 
 
-@dataclass(frozen=True, slots=True)
-class _Phase:
+class _Phase(NamedTuple):
     motion: PlanarMotion
     support: Support
     swing: SwingTrajectory | None = None
+    swing_left: bool = False
+    """The swing foot is the left one (single support on the right)."""
+
+
+_new = tuple.__new__
+"""A NamedTuple from the tuple of its fields, without its Python-level ``__new__``."""
+_SINGLE_SUPPORT = (Support.DOUBLE, Support.LEFT, Support.RIGHT)
+"""``Support.of(side)``, indexed by the side (an enum's call costs a microsecond)."""
 
 
 class WalkGenerator:
@@ -123,7 +132,13 @@ class WalkGenerator:
             left, (x, y, yaw) = stance[Side.LEFT], stance[Side.RIGHT]
             right = (x, y, left[2] + wrap_angle(yaw - left[2]))
         self._feet: dict[Side, Pose2] = {Side.LEFT: left, Side.RIGHT: right}
-        self._foot_poses = {side: self._foot_pose(pose) for side, pose in self._feet.items()}
+        self._left_pose, self._right_pose = self._foot_pose(left), self._foot_pose(right)
+        # The last arrays of the samples, reused while their numbers do not change.
+        self._velocity: tuple[float, float, np.ndarray] = (math.nan, math.nan, np.zeros(3))
+        self._acceleration: tuple[float, float, np.ndarray] = self._velocity
+        self._zmp: tuple[float, float, np.ndarray] = self._velocity
+        self._body: tuple[float, np.ndarray] = (math.nan, np.zeros(4))
+        self._swing_sole: tuple[float, np.ndarray] = self._body
         self._placed: deque[_Step] = deque(maxlen=HISTORY)
         self._landed = 0
         self._planned: list[_Step] = []
@@ -248,7 +263,8 @@ class WalkGenerator:
         gen.rejected_commands, gen.clamped_commands = self.rejected_commands, self.clamped_commands
         gen.plan_shortfalls = self.plan_shortfalls
         gen._feet = dict(self._feet)
-        gen._foot_poses = {side: gen._foot_pose(pose) for side, pose in gen._feet.items()}
+        gen._left_pose = gen._foot_pose(gen._feet[Side.LEFT])
+        gen._right_pose = gen._foot_pose(gen._feet[Side.RIGHT])
         gen._placed = deque(self._placed, maxlen=HISTORY)
         gen._landed = self._landed
         gen._t = max(t, self._t)
@@ -267,39 +283,68 @@ class WalkGenerator:
         return [self._footstep(s) for s in self._placed], planned
 
     def sample(self, t: float) -> PatternSample:
-        """The pattern at pattern time t (monotonic non-decreasing; ticks may be skipped)."""
-        t = max(t, self._t)
+        """The pattern at pattern time t (monotonic non-decreasing; ticks may be skipped).
+
+        The 200 Hz tick: the phase's closed form (``PlanarMotion.state``), the plane's lift
+        (``ConstraintPlane``) and the swing foot (``SwingTrajectory.pose``) with their
+        arithmetic written out, arrays reused while their numbers repeat. Exact replacement of
+        the composition of those definitions, proven by test_sample_is_its_definition.
+        """
+        if t < self._t:
+            t = self._t
         self._t = t
         motion = self._phase.motion
-        while t >= motion.t0 + motion.duration:
+        while t >= motion.end:
             self._next_phase()
             motion = self._phase.motion
         phase = self._phase
         tau = t - motion.t0
-        x, vx, ax, px = motion.x.state(tau)
-        y, vy, ay, py = motion.y.state(tau)
+        x, vx, ax, px, y, vy, ay, py = motion.state(tau)
         plane = self.plane
-        left, right = self._foot_poses[Side.LEFT], self._foot_poses[Side.RIGHT]
-        if phase.swing is not None:
-            swing = self._swing_pose(phase.swing, t)
-            if phase.support.swing is Side.LEFT:
-                left = swing
+        kx, ky = plane.k_x, plane.k_y
+        com = np.array((x, y, kx * x + ky * y + plane.z_c))
+        cached = self._velocity
+        if vx != cached[0] or vy != cached[1]:
+            cached = self._velocity = (vx, vy, np.array((vx, vy, kx * vx + ky * vy)))
+        velocity = cached[2]
+        cached = self._acceleration
+        if ax != cached[0] or ay != cached[1]:
+            cached = self._acceleration = (ax, ay, np.array((ax, ay, kx * ax + ky * ay)))
+        acceleration = cached[2]
+        cached = self._zmp
+        if px != cached[0] or py != cached[1]:
+            cached = self._zmp = (px, py, np.array((px, py, kx * px + ky * py)))
+        zmp = cached[2]
+        left, right = self._left_pose, self._right_pose
+        swing = phase.swing
+        if swing is not None:
+            sx, sy, yaw, lift = swing.pose(t)
+            sole = self._swing_sole
+            if yaw != sole[0]:
+                sole = self._swing_sole = (yaw, np.array(plane.sole_quaternion(yaw)))
+            foot = _new(FootPose, (np.array((sx, sy, kx * sx + ky * sy + lift)), sole[1]))
+            if phase.swing_left:
+                left = foot
             else:
-                right = swing
-        return PatternSample(
-            t=t,
-            step_index=self._landed,
-            support=phase.support,
-            phase=0.0 if self.is_at_rest else min(tau / motion.duration, 1.0),
-            com=np.array((x, y, plane.com_height(x, y))),
-            com_velocity=np.array((vx, vy, plane.rate(vx, vy))),
-            com_acceleration=np.array((ax, ay, plane.rate(ax, ay))),
-            zmp=np.array((px, py, plane.ground(px, py))),
-            left_foot=left,
-            right_foot=right,
-            base_orientation=np.array(yaw_quaternion(self._base_yaw(t))),
-            next_footstep=self._next_footstep or self._idle_footstep(t),
-        )
+                right = foot
+        yaw = self._base_yaw(t)
+        body = self._body
+        if yaw != body[0]:
+            body = self._body = (yaw, np.array(yaw_quaternion(yaw)))
+        duration = motion.duration
+        if duration == math.inf:  # at rest
+            progress = 0.0
+        else:
+            progress = tau / duration
+            if progress > 1.0:
+                progress = 1.0
+        footstep = self._next_footstep
+        if footstep is None:
+            footstep = self._idle_footstep(t)
+        return _new(PatternSample, (
+            t, self._landed, phase.support, progress, com, velocity, acceleration, zmp, left,
+            right, body[1], footstep,
+        ))
 
     # ----------------------------------------------------------------- planning
     def _rest_phase(self, t0: float) -> _Phase:
@@ -369,7 +414,9 @@ class WalkGenerator:
             swing_side.sign, params.swing_height,
             (params.foot_length, params.foot_width, params.min_foot_separation),
         )
-        self._queue.append(_Phase(motion, Support.of(support_side), swing))
+        swing.fit()  # here, not in the lift-off tick: one tick per step plans
+        self._queue.append(_Phase(motion, _SINGLE_SUPPORT[support_side], swing,
+                                  swing_side is Side.LEFT))
         self._next_footstep = self._footstep(target)
 
     def _next_swing_timing(self) -> StepTiming:
@@ -497,7 +544,10 @@ class WalkGenerator:
         announced = self._next_footstep  # this step, announced when its swing was planned
         assert announced is not None and announced.index == step.index
         self._feet[step.side] = step.pose
-        self._foot_poses[step.side] = announced.pose
+        if step.side is Side.LEFT:
+            self._left_pose = announced.pose
+        else:
+            self._right_pose = announced.pose
         self._placed.append(step)
         self._landed += 1
         t0 = step.touchdown
@@ -548,7 +598,7 @@ class WalkGenerator:
 
     def _idle_footstep(self, t: float) -> Footstep:
         """At rest (or settling) no step is planned: the left foot where it stands, now."""
-        return Footstep(self._landed, Side.LEFT, self._foot_poses[Side.LEFT], t)
+        return Footstep(self._landed, Side.LEFT, self._left_pose, t)
 
 
 def _midpoint(a: Pose2, b: Pose2) -> tuple[float, float]:

@@ -73,14 +73,18 @@ def particular_solution(zmp: Poly, t_c: float) -> Poly:
 class AxisMotion:
     """One horizontal axis driven by a polynomial ZMP from an initial CoM state (closed form)."""
 
-    __slots__ = ("_alpha", "_beta", "_omega", "_p", "zmp")
+    __slots__ = ("_alpha", "_beta", "_c0", "_c1", "_omega", "_p", "_p_down", "_zmp_down", "zmp")
 
     def __init__(self, zmp: Sequence[float], x0: float, v0: float, t_c: float) -> None:
         self.zmp: Poly = tuple(map(float, zmp))
         self._omega = 1.0 / t_c
-        self._p = particular_solution(self.zmp, t_c)
-        self._alpha = x0 - self._p[0]
-        self._beta = (v0 - (self._p[1] if len(self._p) > 1 else 0.0)) * t_c
+        # At most linear (single and double support, rest), the ZMP is its own P.
+        self._p = p = self.zmp if len(self.zmp) <= 2 else particular_solution(self.zmp, t_c)
+        self._alpha = x0 - p[0]
+        self._c0, self._c1 = p[0], p[1] if len(p) > 1 else 0.0  # P = c0 + c1 t if linear
+        self._beta = (v0 - self._c1) * t_c
+        self._p_down = p[::-1]  # highest power first, for Horner
+        self._zmp_down = self.zmp[::-1]
 
     def state(self, t: float) -> tuple[float, float, float, float]:
         """(position, velocity, acceleration, zmp) at phase-local time t."""
@@ -102,10 +106,13 @@ class AxisMotion:
 class PlanarMotion:
     """Both horizontal axes of one phase: t0 (pattern clock), duration, x and y motions."""
 
-    __slots__ = ("_end", "duration", "t0", "x", "y")
+    __slots__ = ("_end", "_linear", "duration", "end", "t0", "x", "y")
 
     def __init__(self, t0: float, duration: float, x: AxisMotion, y: AxisMotion) -> None:
         self.t0, self.duration, self.x, self.y = t0, duration, x, y
+        self.end = t0 + duration
+        """t0 + duration: when the phase ends on the pattern clock."""
+        self._linear = len(x._p) <= 2 and len(y._p) <= 2  # single and double support, rest
         self._end: tuple[tuple[float, float], tuple[float, float]] | None = None
 
     @classmethod
@@ -127,11 +134,47 @@ class PlanarMotion:
             AxisMotion(zmp_y, com[1], velocity[1], t_c),
         )
 
+    def state(self, t: float) -> tuple[float, float, float, float, float, float, float, float]:
+        """``x.state(t) + y.state(t)`` (eq. 13-16 on both axes) in one pass: both axes share
+        T_c, so cosh and sinh of t / T_c are computed once, and a ZMP at most linear in t (the
+        single and double supports, rest) needs no Horner loop. Exact replacement of the two
+        ``AxisMotion.state`` (to the sign of a zero), proven by
+        test_planar_state_is_both_axis_states."""
+        ax, ay = self.x, self.y
+        w = ax._omega
+        a_x, b_x, a_y, b_y = ax._alpha, ax._beta, ay._alpha, ay._beta
+        if a_x == 0.0 and b_x == 0.0 and a_y == 0.0 and b_y == 0.0:
+            hx = rx = hy = ry = 0.0
+        else:
+            ch, sh = math.cosh(w * t), math.sinh(w * t)
+            hx, rx = a_x * ch + b_x * sh, w * (a_x * sh + b_x * ch)
+            hy, ry = a_y * ch + b_y * sh, w * (a_y * sh + b_y * ch)
+        ww = w * w
+        if self._linear:
+            px, py = ax._c1 * t + ax._c0, ay._c1 * t + ay._c0
+            return px + hx, ax._c1 + rx, ww * hx, px, py + hy, ay._c1 + ry, ww * hy, py
+        px = dpx = qx = 0.0  # P(t), P'(t), P''(t) / 2 in one Horner pass
+        for coefficient in ax._p_down:
+            qx = qx * t + dpx
+            dpx = dpx * t + px
+            px = px * t + coefficient
+        py = dpy = qy = 0.0
+        for coefficient in ay._p_down:
+            qy = qy * t + dpy
+            dpy = dpy * t + py
+            py = py * t + coefficient
+        zx = zy = 0.0
+        for coefficient in ax._zmp_down:
+            zx = zx * t + coefficient
+        for coefficient in ay._zmp_down:
+            zy = zy * t + coefficient
+        return (px + hx, dpx + rx, 2.0 * qx + ww * hx, zx,
+                py + hy, dpy + ry, 2.0 * qy + ww * hy, zy)
+
     def end_state(self) -> tuple[tuple[float, float], tuple[float, float]]:
         """((x, y), (vx, vy)) at the end of the phase (computed once: the foothold choice and
         the touch-down both need it)."""
         if self._end is None:
-            x = self.x.state(self.duration)
-            y = self.y.state(self.duration)
-            self._end = (x[0], y[0]), (x[1], y[1])
+            x, vx, _, _, y, vy, _, _ = self.state(self.duration)
+            self._end = (x, y), (vx, vy)
         return self._end

@@ -2,19 +2,24 @@
 
 Plain data, no ROS types: the node converts them to lipm_msgs (Footstep, Footsteps,
 WalkTarget). The commands it takes are ``lipm_common.step_command.StepCommand``.
+
+Immutable records; the two that every 200 Hz sample builds are NamedTuples (made in a fraction
+of a frozen dataclass's time). Their arrays are shared between samples where the numbers do not
+change (a foot standing, the ZMP held at an ankle, the body's heading between turns): read
+them, never write into them.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
 from lipm_common.sides import Side, Support
 
 
-@dataclass(frozen=True, slots=True)
-class FootPose:
+class FootPose(NamedTuple):
     """Sole frame: position (3,) of the ankle projection, quaternion (4,) as (x, y, z, w)."""
 
     position: np.ndarray
@@ -31,8 +36,7 @@ class Footstep:
     touchdown: float
 
 
-@dataclass(frozen=True, slots=True)
-class PatternSample:
+class PatternSample(NamedTuple):
     """One instant of the pattern (lipm_msgs/WalkTarget without the header)."""
 
     t: float

@@ -12,8 +12,8 @@ With tau = (t - t0) / T_s in [0, 1]:
   touch-down stay at rest); b is grown, in up to four rounds, by the largest shortfall of
   separation at the checked instants (over the bump there), plus a small margin mid-swing for
   the instants between.
-  It is fitted on first use, i.e. at lift-off: the touch-down tick that plans the swing (and
-  fixes the next foothold) does not carry it.
+  It is fitted by ``fit`` or on first use; the generator fits it in the touch-down tick that
+  plans the swing (and fixes the next foothold), so that the lift-off tick only samples.
 """
 
 from __future__ import annotations
@@ -212,8 +212,37 @@ class SwingTrajectory:
         self._fitted()
         return self._detour
 
+    def fit(self) -> None:
+        """Fit the detour now, if it is not yet (else the first ``pose`` does)."""
+        self._fitted()
+
     def pose(self, t: float) -> tuple[float, float, float, float]:
-        """(x, y, yaw, height above ground) at pattern time t (clamped to the phase)."""
+        """(x, y, yaw, height above ground) at pattern time t (clamped to the phase).
+
+        ``_horizontal`` and the height h _bump(tau) with their arithmetic written out, for the
+        200 Hz tick. Exact replacement of them, proven by test_swing_pose_is_its_definition.
+        """
+        if self._unfitted is not None:
+            self._fitted()
+        tau = (t - self.t0) / self.duration
+        if tau < 0.0:
+            tau = 0.0
+        elif tau > 1.0:
+            tau = 1.0
+        s = tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau))
+        lift = tau * (1.0 - tau)
+        bump = 64.0 * lift * lift * lift
+        b = self._detour * bump
+        start, end, outward = self.start, self.end, self._outward
+        return (
+            start[0] + s * (end[0] - start[0]) + b * outward[0],
+            start[1] + s * (end[1] - start[1]) + b * outward[1],
+            start[2] + s * self._dyaw,
+            self.height * bump,
+        )
+
+    def pose_by_definition(self, t: float) -> tuple[float, float, float, float]:
+        """``pose`` as the module docstring defines it: quintic blend, bump, detour."""
         self._fitted()
         tau = min(max((t - self.t0) / self.duration, 0.0), 1.0)
         x, y, yaw = self._horizontal(tau)
