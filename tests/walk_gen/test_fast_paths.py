@@ -12,7 +12,11 @@ from hypothesis import strategies as st
 from lipm_common.sides import Side
 from lipm_common.step_command import STOP, StepCommand
 from lipm_walk_gen import scenarios
-from lipm_walk_gen.foot_placement import StepTiming
+from lipm_walk_gen.foot_placement import (
+    StepTiming,
+    periodic_end_states,
+    periodic_end_states_by_solve,
+)
 from lipm_walk_gen.footprint import rectangle_distance, rectangle_gap
 from lipm_walk_gen.generator import WalkGenerator
 from lipm_walk_gen.lipm import PlanarMotion, horner
@@ -222,3 +226,21 @@ def test_sample_is_its_definition(walk: str) -> None:
             plain.set_plan(list(scenarios.TWELVE_FOOTHOLD_PLAN))
         assert _numbers(fast.sample(t)) == _numbers(plain.sample(t)), t
     assert fast.footsteps_landed == plain.footsteps_landed > 10
+
+
+step = st.tuples(st.floats(-0.4, 0.4), st.floats(-0.4, 0.4), st.floats(-0.8, 0.8))
+
+
+@settings(max_examples=300)
+@given(step, step, st.floats(0.2, 1.2), st.floats(0.2, 1.2), st.floats(0.02, 0.4))
+def test_periodic_gait_closed_form_is_the_4x4_solve(
+    step_a: tuple[float, float, float], step_b: tuple[float, float, float], t_s: float,
+    t_s_b: float, t_dbl: float,
+) -> None:
+    """The complex 2 x 2 closed form is the 4 x 4 system's solution, also with a second T_s
+    (to 1e-12 over walking timings; longer steps make the system ill-conditioned for both)."""
+    timing = StepTiming(t_s, t_dbl, P.time_constant)
+    for other in (None, StepTiming(t_s_b, t_dbl, P.time_constant)):
+        fast = periodic_end_states(step_a, step_b, timing, other)
+        exact = periodic_end_states_by_solve(step_a, step_b, timing, other)
+        assert np.allclose(fast, exact, rtol=0.0, atol=1e-12)

@@ -141,7 +141,66 @@ def periodic_end_states(
     (I - M_a M_b) s_a = M_a c_b + c_a. The two-step map is hyperbolic, so I - M_a M_b is
     invertible. Solved once per command. ``timing``: of the single support on a's foothold,
     ``timing_b`` of the one on b's (default: the same; planned steps may differ).
+
+    Solved in closed form: with the plane as complex numbers, z = x + i y and w = vx + i vy,
+    eq. 16 and 18 act alike on both axes, as the real 2 x 2 matrix A D on (z, w), and the
+    change of frame is the product with e^(-i dyaw), which commutes with them (``step_map``:
+    M = e^(-i dyaw) A D, c = A (-e^(-i dyaw) (dx + i dy), 0)). The 4 x 4 system is then a
+    2 x 2 complex one, (I - u P) s = r, solved along the eigenvectors of the real P (Cramer's
+    rule would cancel products of P's entries, ~C^4, to its determinant 1). Exact replacement
+    of ``periodic_end_states_by_solve`` (to rounding: as close to the exact solution),
+    proven by test_periodic_gait_closed_form_is_the_4x4_solve.
     """
+    u_a, m_a, c_a = _step_complex(step_a, timing)
+    u_b, m_b, c_b = _step_complex(step_b, timing_b or timing)
+    a00, a01, a10, a11 = m_a
+    b00, b01, b10, b11 = m_b
+    # M_a M_b = u P with P = m_a m_b real, det P = 1 (C^2 - S^2 = 1), trace > 2: eigenvalues
+    # mu > 1 and 1 / mu. Along P's eigenvectors (I - u P) s = r is two scalar equations.
+    u = u_a * u_b
+    p00, p01 = a00 * b00 + a01 * b10, a00 * b01 + a01 * b11
+    p10, p11 = a10 * b00 + a11 * b10, a10 * b01 + a11 * b11
+    r0 = u_a * (a00 * c_b[0] + a01 * c_b[1]) + c_a[0]
+    r1 = u_a * (a10 * c_b[0] + a11 * c_b[1]) + c_a[1]
+    half = 0.5 * (p00 - p11)
+    root = math.sqrt(half * half + p01 * p10)  # (mu - 1 / mu) / 2
+    mid = 0.5 * (p00 + p11)
+    big, small = mid + root, 1.0 / (mid + root)
+    # eigenvectors (p01, big - p00) and (p01, small - p00); big - p00 = root - half, small -
+    # p00 = -(root + half): with p01, p10 > 0 (P's entries are positive), no cancellation
+    e1, e2 = root - half, -(root + half)
+    # r = alpha (p01, e1) + beta (p01, e2)
+    alpha = (r1 - r0 * e2 / p01) / (e1 - e2)
+    beta = (r0 * e1 / p01 - r1) / (e1 - e2)
+    alpha /= 1.0 - u * big
+    beta /= 1.0 - u * small
+    z = (alpha + beta) * p01
+    w = alpha * e1 + beta * e2
+    zb = u_b * (b00 * z + b01 * w) + c_b[0]
+    wb = u_b * (b10 * z + b11 * w) + c_b[1]
+    return (z.real, z.imag, w.real, w.imag), (zb.real, zb.imag, wb.real, wb.imag)
+
+
+def _step_complex(
+    step: tuple[float, float, float], timing: StepTiming
+) -> tuple[complex, tuple[float, float, float, float], tuple[complex, complex]]:
+    """``step_map`` in the complex form of ``periodic_end_states``: (e^(-i dyaw), A D by rows,
+    c as (z, w))."""
+    dx, dy, dyaw = step
+    c, s, t_c, t_dbl = timing.c, timing.s, timing.t_c, timing.double_support
+    u = complex(math.cos(dyaw), -math.sin(dyaw))
+    a01, a10 = t_c * s, s / t_c
+    offset = -u * complex(dx, dy)
+    return u, (c, c * t_dbl + a01, a10, a10 * t_dbl + c), (c * offset, a10 * offset)
+
+
+def periodic_end_states_by_solve(
+    step_a: tuple[float, float, float],
+    step_b: tuple[float, float, float],
+    timing: StepTiming,
+    timing_b: StepTiming | None = None,
+) -> tuple[State, State]:
+    """``periodic_end_states`` as its definition: the 4 x 4 system (np.linalg.solve)."""
     m_a, c_a = step_map(step_a, timing)
     m_b, c_b = step_map(step_b, timing_b or timing)
     s_a = np.linalg.solve(np.eye(4) - m_a @ m_b, m_a @ c_b + c_a)
