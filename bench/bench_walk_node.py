@@ -12,7 +12,10 @@ measures from a separate subscriber process (``_ros_probe.py record``), which re
 - deadline misses: the node's own count from ``/diagnostics`` and samples missing from the
   stamp sequence (a skipped tick leaves a 10 ms stamp gap);
 - the node's tick compute time (compute, message fill, publish), from the p50/p99/max that its
-  ``/diagnostics`` report per 1 s window.
+  ``/diagnostics`` report per 1 s window, and its garbage collections and their longest pause;
+- whose each missed sample was: a plain process sleeping 1 ms in a loop (``_stall_sleeper.py``)
+  lists its wake-up gaps over ``STALL_MS``; a miss whose late tick overlaps one of them came
+  with a machine that ran nobody for that long (the machine's), one without came from the node.
 The window starts 2 s after the first walk command (the weight shift is under way) and ends at
 the last one. Figures depend on the machine and its load; they are reported, never asserted.
 """
@@ -58,6 +61,9 @@ RATE = 200.0
 COMMAND_RATE = 20.0
 SETTLE = 2.0
 CONFIG = REPO / "src" / "lipm_walk_gen" / "config" / "walk_generator.yaml"
+SLEEPER = Path(__file__).with_name("_stall_sleeper.py")
+STALL_MS = 3.0
+"""[ms] A wake-up gap of the 1 ms sleeper longer than this: the machine did not run it."""
 
 
 def command(t: float) -> StepCommand:
@@ -93,7 +99,35 @@ def drive(seconds: float, probe_ready) -> None:
     rclpy.try_shutdown()
 
 
-def analyse(data: dict) -> dict:
+def machine_stalls(sleeper_output: str) -> list[tuple[float, float]]:
+    """The sleeper's wake-up gaps over STALL_MS as (start, end) [s, CLOCK_MONOTONIC]."""
+    lines = sleeper_output.split("\n")[1:]
+    return [(end - gap, end) for end, gap in (map(float, line.split()) for line in lines if line)]
+
+
+def classify_misses(
+    stamps: np.ndarray, mono: np.ndarray, real: np.ndarray, stalls: list[tuple[float, float]]
+) -> tuple[int, int]:
+    """(missed samples in a machine stall, missed samples without one).
+
+    A missed sample's tick ran late from its pattern instant (its stamp) to the arrival of the
+    next sample; the stamp is on the node's clock (real time), mapped to CLOCK_MONOTONIC by the
+    probe's own offset (median of arrival real - arrival monotonic)."""
+    offset = float(np.median(real - mono))
+    period_ns = 1e9 / RATE
+    machine = node = 0
+    for i in np.flatnonzero(np.diff(stamps) > 1.5 * period_ns):
+        missed = round((stamps[i + 1] - stamps[i]) / period_ns) - 1
+        begin = (stamps[i] + period_ns - offset) * 1e-9  # the first missed sample's instant
+        end = mono[i + 1] * 1e-9
+        if any(a < end and b > begin for a, b in stalls):
+            machine += missed
+        else:
+            node += missed
+    return machine, node
+
+
+def analyse(data: dict, stalls: list[tuple[float, float]] | None = None) -> dict:
     walk = data["walk_commands_mono_ns"]
     if not walk:
         raise RuntimeError("the probe saw no walk command")
@@ -118,6 +152,12 @@ def analyse(data: dict) -> dict:
         "stamp_missing": int(np.sum(np.clip(gaps - 1, 0, None))),
         "stamp_not_increasing": int(np.sum(steps <= 0)),
     }
+    if stalls is not None:
+        begin_s, end_s = mono[0] * 1e-9, mono[-1] * 1e-9
+        inside_stalls = [(a, b) for a, b in stalls if b > begin_s and a < end_s]
+        out["machine_stalls"] = len(inside_stalls)
+        out["machine_stall_max_ms"] = max((b - a for a, b in inside_stalls), default=0.0) * 1e3
+        out["missed_machine"], out["missed_node"] = classify_misses(stamps, mono, real, stalls)
     windows = [
         d["values"] for d in data["diagnostics"]
         if begin + 1e9 <= d["arrival_ns"] <= end + 0.5e9
@@ -128,6 +168,10 @@ def analyse(data: dict) -> dict:
         out["diag_deadline_misses"] = int(misses.sum())
         out["diag_rate_hz"] = percentiles(diagnostic_column(windows, "rate_hz"))
         out["compute_us"] = compute_summary(windows)
+        if any("gc_collections_last_s" in w for w in windows):
+            out["gc_collections"] = int(diagnostic_column(windows, "gc_collections_last_s").sum())
+            out["gc_pause_ms_max"] = float(
+                diagnostic_column(windows, "gc_pause_ms_max_last_s").max())
     return out
 
 
@@ -143,6 +187,10 @@ def report(r: dict) -> None:
     print(f"  stamp -> arrival          {ms(r['stamp_to_arrival_ms'])}")
     print(f"  missing stamps            {r['stamp_missing']} (gaps in the 5 ms sequence), "
           f"{r['stamp_not_increasing']} repeated or going back")
+    if "machine_stalls" in r:
+        print(f"  machine stalls            {r['machine_stalls']} sleeper gaps > {STALL_MS:g} ms "
+              f"(longest {r['machine_stall_max_ms']:.1f} ms); missed samples in one "
+              f"{r['missed_machine']}, without one (the node's) {r['missed_node']}")
     if "compute_us" in r:
         c = r["compute_us"]
         print(f"  deadline misses (node)    {r['diag_deadline_misses']} in {r['diag_windows']} "
@@ -150,6 +198,9 @@ def report(r: dict) -> None:
         print(f"  node tick compute         p50 {c['p50']:6.1f} us  p99 {c['p99']:6.1f} us "
               f"(median of windows; worst window {c['p99_worst_window']:.1f})  max "
               f"{c['max']:.1f} us")
+        if "gc_collections" in r:
+            print(f"  garbage collections       {r['gc_collections']} in the node, longest "
+                  f"{r['gc_pause_ms_max']:.2f} ms")
     else:
         print("  no /diagnostics window inside the measurement")
 
@@ -160,6 +211,11 @@ def main() -> int:
     out = log_dir / "walk_target.json"
     nodes = NodeProcesses(env=ENV, log_dir=log_dir)
     probe = None
+    now = time.monotonic()
+    sleeper = subprocess.Popen(
+        [sys.executable, str(SLEEPER), f"{now:.6f}", f"{now + seconds + 60.0:.6f}", str(STALL_MS)],
+        stdout=subprocess.PIPE, text=True,
+    )
     try:
         nodes.start("lipm_walk_gen", "walk_generator", ros_args=("--params-file", str(CONFIG)))
         probe = subprocess.Popen(
@@ -181,10 +237,17 @@ def main() -> int:
             probe.terminate()
             probe.wait(20.0)
         nodes.stop_all()
+        sleeper.terminate()  # it stops and prints its gaps
+    stalls = None
+    try:
+        sleeper_output, _ = sleeper.communicate(timeout=5.0)
+        stalls = machine_stalls(sleeper_output) if sleeper.returncode == 0 else None
+    except subprocess.TimeoutExpired:
+        sleeper.kill()
     if not out.exists():
         print(f"the probe wrote nothing; logs in {log_dir}", file=sys.stderr)
         return 1
-    result = analyse(json.loads(out.read_text()))
+    result = analyse(json.loads(out.read_text()), stalls)
     report(result)
     items = {
         "rate": f"{result['rate_hz']:.2f} Hz",
