@@ -12,7 +12,9 @@ the sample of the current instant instead, skips the missed ones and counts them
 Start: a stabilizer already running publishes the soles of its last output on `stance`
 (transient local). For up to `stance_wait` the node waits for them and starts the pattern at
 rest on those soles, so that a restarted walk generator carries on where the robot stands;
-without them it starts at the origin of `frame_id`. The pattern clock starts then.
+without them it starts at the origin of `frame_id`. The pattern clock starts then, after the
+garbage collector has frozen what start-up made (``lipm_common.gc_pauses``: a full collection
+in the 200 Hz loop would take two periods); /diagnostics reports the collections' pauses.
 """
 
 from __future__ import annotations
@@ -31,6 +33,7 @@ from rclpy.time import Time
 from std_msgs.msg import Header
 from visualization_msgs.msg import MarkerArray
 
+from lipm_common import gc_pauses
 from lipm_common.diagnostics import ERROR, OK, WARN, diagnostic_array
 from lipm_common.node_main import run
 from lipm_common.param_spec import Value
@@ -100,6 +103,7 @@ class WalkGeneratorNode(Node):
             )
 
         self._stats = TickStats()
+        self._gc = gc_pauses.GcPauses()
         self._throttle = Throttle(2.0)  # [s] between two warnings of one kind
         self._start: Time = self.get_clock().now()
         self._k = -1  # last published sample
@@ -222,6 +226,7 @@ class WalkGeneratorNode(Node):
         command = self._gen.command
         self._gen = WalkGenerator(self._binding.params, stance)
         self._gen.set_command(command)
+        gc_pauses.freeze()  # start-up is over: later collections walk only what comes after
         self._start = self.get_clock().now()
         self._k = -1
         if stance is None:
@@ -301,6 +306,7 @@ class WalkGeneratorNode(Node):
         summary = self._stats.summary()
         values: dict[str, Value] = {
             **summary,
+            **self._gc.window(),
             "rejected_commands": self._gen.rejected_commands,
             "rejected_plans": self._rejected_plans,
             "last_refused_plan": self._last_refusal,
