@@ -15,7 +15,10 @@ measures from a separate subscriber process (``_ros_probe.py record``), which re
   ``/diagnostics`` report per 1 s window, and its garbage collections and their longest pause;
 - whose each missed sample was: a plain process sleeping 1 ms in a loop (``_stall_sleeper.py``)
   lists its wake-up gaps over ``STALL_MS``; a miss whose late tick overlaps one of them came
-  with a machine that ran nobody for that long (the machine's), one without came from the node.
+  with a machine that ran nobody for that long (the machine's); and the node counts the misses
+  in which its tick's thread was running (CPU time) most of the late interval: its own work
+  (a collection, a long callback), not a wait for a CPU. On a saturated machine a busy node
+  waits for a CPU while the sleeper still gets its short turns: the node's count tells then.
 The window starts 2 s after the first walk command (the weight shift is under way) and ends at
 the last one. Figures depend on the machine and its load; they are reported, never asserted.
 """
@@ -166,6 +169,8 @@ def analyse(data: dict, stalls: list[tuple[float, float]] | None = None) -> dict
         out["diag_windows"] = len(windows)
         misses = diagnostic_column(windows, "deadline_misses_last_s")
         out["diag_deadline_misses"] = int(misses.sum())
+        busy = diagnostic_column(windows, "deadline_misses_busy_last_s")
+        out["diag_busy_misses"] = int(busy.sum()) if busy.size else None
         out["diag_rate_hz"] = percentiles(diagnostic_column(windows, "rate_hz"))
         out["compute_us"] = compute_summary(windows)
         if any("gc_collections_last_s" in w for w in windows):
@@ -193,8 +198,10 @@ def report(r: dict) -> None:
               f"{r['missed_machine']}, without one (the node's) {r['missed_node']}")
     if "compute_us" in r:
         c = r["compute_us"]
+        busy = r.get("diag_busy_misses")
         print(f"  deadline misses (node)    {r['diag_deadline_misses']} in {r['diag_windows']} "
-              "1 s /diagnostics windows")
+              "1 s /diagnostics windows" + ("" if busy is None else
+              f"; {busy} with the tick's thread running most of the late time (the node's work)"))
         print(f"  node tick compute         p50 {c['p50']:6.1f} us  p99 {c['p99']:6.1f} us "
               f"(median of windows; worst window {c['p99_worst_window']:.1f})  max "
               f"{c['max']:.1f} us")

@@ -104,6 +104,9 @@ class WalkGeneratorNode(Node):
 
         self._stats = TickStats()
         self._gc = gc_pauses.GcPauses()
+        self._last_tick = (time.perf_counter(), time.thread_time())  # wall, this thread's CPU
+        self._busy_misses = 0  # missed while this thread was running, not waiting for a CPU
+        self._busy_misses_seen = 0
         self._throttle = Throttle(2.0)  # [s] between two warnings of one kind
         self._start: Time = self.get_clock().now()
         self._k = -1  # last published sample
@@ -240,7 +243,9 @@ class WalkGeneratorNode(Node):
 
     # --- the 200 Hz tick -------------------------------------------------------------------
     def _on_tick(self) -> None:
-        began = time.perf_counter()
+        began, ran = time.perf_counter(), time.thread_time()
+        since = (began - self._last_tick[0], ran - self._last_tick[1])
+        self._last_tick = (began, ran)
         now = self.get_clock().now()
         if self._stance_sub is not None:  # still waiting for a stance
             if (now - self._start).nanoseconds * 1e-9 < self._binding.params.stance_wait:
@@ -253,6 +258,8 @@ class WalkGeneratorNode(Node):
         k = self._k + 1
         if k_now > k:  # a whole period or more late: publish the present, count the skipped
             self._stats.missed(k_now - k)
+            if since[1] > 0.5 * since[0]:  # this thread ran most of the time since the last
+                self._busy_misses += k_now - k  # tick: the node's own work made it late
             k = k_now
         self._k = k
         t = k / rate
@@ -306,6 +313,8 @@ class WalkGeneratorNode(Node):
         summary = self._stats.summary()
         values: dict[str, Value] = {
             **summary,
+            "deadline_misses_busy": self._busy_misses,
+            "deadline_misses_busy_last_s": self._busy_misses - self._busy_misses_seen,
             **self._gc.window(),
             "rejected_commands": self._gen.rejected_commands,
             "rejected_plans": self._rejected_plans,
@@ -316,6 +325,7 @@ class WalkGeneratorNode(Node):
             "walking": self._gen.is_walking,
             "command_timed_out": self._timed_out,
         }
+        self._busy_misses_seen = self._busy_misses
         late = summary["deadline_misses_last_s"] > 0
         if self._gen.plan_shortfalls > self._shortfalls_seen:
             self._shortfalls_seen = self._gen.plan_shortfalls
