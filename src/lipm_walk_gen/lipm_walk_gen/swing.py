@@ -27,7 +27,6 @@ import numpy as np
 from lipm_walk_gen.footprint import (
     lateral_clearance,
     rectangle_gap,
-    relative_separation_bound,
 )
 from lipm_walk_gen.rotation import wrap_angle
 
@@ -41,6 +40,8 @@ It fades in like the detour itself: the end poses are exact (``step_geometry``),
 more there would demand an unbounded detour amplitude."""
 
 _CHECKS = np.linspace(0.0, 1.0, 41)
+_new = tuple.__new__
+"""A NamedTuple from the tuple of its fields, without its Python-level ``__new__``."""
 
 
 def _blend[T: (float, np.ndarray)](tau: T) -> T:
@@ -79,6 +80,9 @@ class _CheckPoint(NamedTuple):
     cos: float
     sin: float
     clear: float  # lateral_clearance: beyond this v the point keeps the separation
+    along: float  # relative_separation_bound's half-extent sums on the two kinds of axis
+    across: float
+    off_u: float  # its first term, |u| - along, which the detour does not change
 
 
 class SwingTrajectory:
@@ -151,7 +155,11 @@ class SwingTrajectory:
             candidates = []
             for p in points:
                 v = p.v + self._detour * p.bump
-                bound = relative_separation_bound(p.u, v, p.cos, p.sin, length, width)
+                u, cos, sin, along, across = p.u, p.cos, p.sin, p.along, p.across
+                # relative_separation_bound(u, v, cos, sin, length, width), its terms that do
+                # not depend on v computed once per point
+                bound = max(p.off_u, abs(v) - across, abs(cos * u + sin * v) - along,
+                            abs(cos * v - sin * u) - across)
                 if bound < p.need:
                     candidates.append(((p.need - bound) / p.bump, p.u, v, p.psi, p.bump, p.need))
             grow = 0.0
@@ -167,17 +175,29 @@ class SwingTrajectory:
     def _points_alongside(
         self, support: Pose2, separation: float, length: float, width: float
     ) -> list[_CheckPoint]:
-        """The inner check points of the straight path."""
+        """The inner check points of the straight path: ``_path`` at bump 0,
+        ``lateral_clearance`` and ``relative_separation_bound``'s half-extents written out with
+        one sine and cosine per point (exact replacements, proven by
+        test_swing_detour_is_the_four_round_fit_over_every_check_point)."""
         c, s = math.cos(support[2]), math.sin(support[2])
         side = self._side
+        (x0, y0, yaw0), end, dyaw = self.start, self.end, self._dyaw
+        ex, ey = end[0] - x0, end[1] - y0
+        b = self._detour * 0.0  # the straight path
+        bx, by = b * self._outward[0], b * self._outward[1]
+        sx, sy, syaw = support
         points = []
         for blend, bump, need in _checks(separation):
-            x, y, yaw = self._path(blend, 0.0)
-            dx, dy = x - support[0], y - support[1]
-            psi = side * (yaw - support[2])
-            points.append(_CheckPoint(
-                bump, need, c * dx + s * dy, side * (c * dy - s * dx), psi, math.cos(psi),
-                math.sin(psi), lateral_clearance(psi, length, width, need)))
+            dx, dy = x0 + blend * ex + bx - sx, y0 + blend * ey + by - sy
+            psi = side * (yaw0 + blend * dyaw - syaw)
+            cos, sin = math.cos(psi), math.sin(psi)
+            ac, as_ = abs(cos), abs(sin)
+            u = c * dx + s * dy
+            along = 0.5 * (length * (1.0 + ac) + width * as_)
+            points.append(_new(_CheckPoint, (
+                bump, need, u, side * (c * dy - s * dx), psi, cos, sin,
+                0.5 * width + need + (0.5 * length * as_ + 0.5 * width * ac), along,
+                0.5 * (length * as_ + width * (1.0 + ac)), abs(u) - along)))
         return points
 
     def _clear_alongside(
