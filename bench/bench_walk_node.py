@@ -177,6 +177,8 @@ def analyse(data: dict, stalls: list[tuple[float, float]] | None = None) -> dict
             out["gc_collections"] = int(diagnostic_column(windows, "gc_collections_last_s").sum())
             out["gc_pause_ms_max"] = float(
                 diagnostic_column(windows, "gc_pause_ms_max_last_s").max())
+            cpu = diagnostic_column(windows, "gc_pause_cpu_ms_max_last_s")
+            out["gc_pause_cpu_ms_max"] = float(cpu.max()) if cpu.size else math.nan
     return out
 
 
@@ -207,7 +209,8 @@ def report(r: dict) -> None:
               f"{c['max']:.1f} us")
         if "gc_collections" in r:
             print(f"  garbage collections       {r['gc_collections']} in the node, longest "
-                  f"{r['gc_pause_ms_max']:.2f} ms")
+                  f"{r['gc_pause_ms_max']:.2f} ms ({r['gc_pause_cpu_ms_max']:.2f} ms of the "
+                  "collector's CPU time)")
     else:
         print("  no /diagnostics window inside the measurement")
 

@@ -19,6 +19,7 @@ def test_collections_and_their_longest_pause_per_window() -> None:
         first = pauses.window()
         assert first["gc_collections_last_s"] == first["gc_collections"] >= 2
         assert first["gc_pause_ms_max_last_s"] == first["gc_pause_ms_max"] > 0.0
+        assert 0.0 <= first["gc_pause_cpu_ms_max_last_s"] <= first["gc_pause_ms_max"] + 0.5
         gc.disable()  # no collection of its own in between
         try:
             second = pauses.window()

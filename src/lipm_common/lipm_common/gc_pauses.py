@@ -22,14 +22,16 @@ def freeze() -> None:
 
 
 class GcPauses:
-    """Collections and the longest pause since the last ``window``, and in all."""
+    """Collections and the longest pause (wall clock, and the collector's thread CPU time)
+    since the last ``window``, and in all."""
 
     def __init__(self) -> None:
         self.collections = 0
         self.longest_ms = 0.0
         self._window_collections = 0
         self._window_longest_ms = 0.0
-        self._began = 0.0
+        self._window_longest_cpu_ms = 0.0
+        self._began = self._began_cpu = 0.0
         gc.callbacks.append(self._on_gc)
 
     def close(self) -> None:
@@ -39,13 +41,16 @@ class GcPauses:
 
     def _on_gc(self, phase: str, _info: dict[str, Any]) -> None:
         if phase == "start":
-            self._began = time.perf_counter()
+            self._began, self._began_cpu = time.perf_counter(), time.thread_time()
             return
         pause = (time.perf_counter() - self._began) * 1e3
         self.collections += 1
         self._window_collections += 1
         self.longest_ms = max(self.longest_ms, pause)
         self._window_longest_ms = max(self._window_longest_ms, pause)
+        # the collector's own work: a pause far longer came with a machine that ran others
+        cpu = (time.thread_time() - self._began_cpu) * 1e3
+        self._window_longest_cpu_ms = max(self._window_longest_cpu_ms, cpu)
 
     def window(self) -> dict[str, float | int]:
         """The window's figures (then a new window starts), with the totals."""
@@ -53,8 +58,9 @@ class GcPauses:
             "gc_collections": self.collections,
             "gc_collections_last_s": self._window_collections,
             "gc_pause_ms_max_last_s": round(self._window_longest_ms, 3),
+            "gc_pause_cpu_ms_max_last_s": round(self._window_longest_cpu_ms, 3),
             "gc_pause_ms_max": round(self.longest_ms, 3),
         }
         self._window_collections = 0
-        self._window_longest_ms = 0.0
+        self._window_longest_ms = self._window_longest_cpu_ms = 0.0
         return out

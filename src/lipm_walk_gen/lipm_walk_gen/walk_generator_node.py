@@ -123,6 +123,9 @@ class WalkGeneratorNode(Node):
             f"T_dbl {p.double_support_time:g} s per step, z_c {p.com_height:g} m, "
             f"step width {p.step_width:g} m, frame '{p.frame_id}'"
         )
+        if self._stance_sub is None:  # no stance to wait for: the pattern clock starts now
+            gc_pauses.freeze()
+            self._start = self.get_clock().now()
 
     # --- parameters ------------------------------------------------------------------------
     def _on_change(self, new: WalkParams, changed: set[str]) -> str | None:
