@@ -35,10 +35,13 @@ def test_collections_and_their_longest_pause_per_window() -> None:
 
 def test_freeze_leaves_what_exists_to_no_collection() -> None:
     kept = [[] for _ in range(1000)]  # tracked objects alive at the freeze
+    pauses = gc_pauses.GcPauses()
     try:
         gc_pauses.freeze()
+        assert pauses.window()["gc_collections"] == 0  # its own collection is start-up's
         assert gc.get_freeze_count() >= len(kept)
         collected = {id(x) for generation in range(3) for x in gc.get_objects(generation)}
         assert not collected & {id(x) for x in kept}
     finally:
+        pauses.close()
         gc.unfreeze()

@@ -13,17 +13,24 @@ import gc
 import time
 from typing import Any
 
+_freezing = False  # the collection of ``freeze``: start-up's, not counted by ``GcPauses``
+
 
 def freeze() -> None:
     """Collect once, then freeze what is left (call when start-up is over, before the period
     starts: the collection itself is a full one)."""
-    gc.collect()
+    global _freezing
+    _freezing = True
+    try:
+        gc.collect()
+    finally:
+        _freezing = False
     gc.freeze()
 
 
 class GcPauses:
     """Collections and the longest pause (wall clock, and the collector's thread CPU time)
-    since the last ``window``, and in all."""
+    since the last ``window``, and in all (``freeze``'s own collection left out)."""
 
     def __init__(self) -> None:
         self.collections = 0
@@ -40,6 +47,8 @@ class GcPauses:
             gc.callbacks.remove(self._on_gc)
 
     def _on_gc(self, phase: str, _info: dict[str, Any]) -> None:
+        if _freezing:
+            return
         if phase == "start":
             self._began, self._began_cpu = time.perf_counter(), time.thread_time()
             return

@@ -255,6 +255,8 @@ class WalkGeneratorNode(Node):
                 return
             self._begin(None)
             now = self._start
+            began = time.perf_counter()  # the start (and its collection) is no tick's work
+            self._last_tick = (began, time.thread_time())
         self._check_command_timeout(now)
         rate = self._binding.params.rate
         k_now = math.floor((now - self._start).nanoseconds * 1e-9 * rate)
