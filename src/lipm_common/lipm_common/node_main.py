@@ -10,16 +10,14 @@ one is the requested stop too. An invalid parameter at start-up is reported in o
 exits 2; a ``NodeFailure`` raised while spinning (the node cannot do its job: a server it needs
 is missing) is reported in one line too and exits 1.
 
-A node on a latency budget (the stabilizer) asks for rclpy's EventsExecutor: its wait and
-dispatch are C++, a shorter way from a message's arrival to its callback than the
-SingleThreadedExecutor's Python loop. It is experimental in rclpy (an rclpy without it gets the
+A node on a latency budget or a period (every node of the walk graph) asks for rclpy's EventsExecutor: its wait and dispatch are C++, a shorter and cheaper
+way from a message or timer to its callback than the SingleThreadedExecutor's Python loop. It is experimental in rclpy (an rclpy without it gets the
 SingleThreadedExecutor), and its ``spin()`` does not return on SIGINT, so it is spun in slices
 of ``_SPIN_SLICE`` until the context shuts down.
 """
 
 from __future__ import annotations
 
-import gc
 import signal
 import sys
 from collections.abc import Callable
@@ -30,6 +28,7 @@ import rclpy.logging
 from rclpy.executors import Executor, ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 
+from lipm_common import gc_pauses
 from lipm_common.ros_params import ParameterError
 
 
@@ -82,9 +81,8 @@ def run(make_node: Callable[[], Node], name: str, *, events_executor: bool = Fal
         executor.add_node(node)
         # What start-up made (modules, robot models, messages) lives as long as the process:
         # out of the collector's reach, a full collection walks only what was made since, not
-        # a pause of milliseconds in whichever callback triggers it. Start-up's garbage first.
-        gc.collect()
-        gc.freeze()
+        # a pause of milliseconds in whichever callback triggers it (``gc_pauses``).
+        gc_pauses.freeze()
         if events is None:
             executor.spin()
         else:

@@ -365,4 +365,4 @@ def stance_of(msg: PoseArray, frame_id: str) -> dict[Side, Pose2] | None:
 
 
 def main() -> None:
-    raise SystemExit(run(WalkGeneratorNode, NODE_NAME))
+    raise SystemExit(run(WalkGeneratorNode, NODE_NAME, events_executor=True))
