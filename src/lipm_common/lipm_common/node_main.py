@@ -10,9 +10,11 @@ one is the requested stop too. An invalid parameter at start-up is reported in o
 exits 2; a ``NodeFailure`` raised while spinning (the node cannot do its job: a server it needs
 is missing) is reported in one line too and exits 1.
 
-A node on a latency budget or a period (every node of the walk graph) asks for rclpy's EventsExecutor: its wait and dispatch are C++, a shorter and cheaper
-way from a message or timer to its callback than the SingleThreadedExecutor's Python loop. It is experimental in rclpy (an rclpy without it gets the
-SingleThreadedExecutor), and its ``spin()`` does not return on SIGINT, so it is spun in slices
+A node on a latency budget or a period (every node of the walk graph) asks for rclpy's
+EventsExecutor: its wait and dispatch are C++, a shorter and cheaper way from a message or timer
+to its callback than the SingleThreadedExecutor's Python loop. It is experimental in rclpy (an
+rclpy without it gets the SingleThreadedExecutor), and its ``spin()`` does not return on
+SIGINT, so it is spun in slices
 of ``_SPIN_SLICE`` until the context shuts down.
 """
 
